@@ -1,0 +1,35 @@
+# GRANULAR_COHESIVE: a LAMMPS plugin for frictional cohesive powders.
+#
+#   cmake -S . -B build -D LAMMPS_SOURCE_DIR=/path/to/lammps/src
+#
+# builds granularcohesiveplugin.so, which LAMMPS loads with "plugin load" or
+# automatically from a folder in LAMMPS_PLUGIN_PATH.  The settings (MPI or
+# not, LAMMPS_SIZES) must match those of the LAMMPS build.
+cmake_minimum_required(VERSION 3.20)
+project(granular_cohesive VERSION 0.1.0 LANGUAGES CXX)
+
+set(LAMMPS_SOURCE_DIR "" CACHE PATH "Location of the LAMMPS src folder")
+if(NOT EXISTS "${LAMMPS_SOURCE_DIR}/lammps.h")
+  message(FATAL_ERROR "LAMMPS_SOURCE_DIR must point to the src folder of a LAMMPS tree "
+    "(got '${LAMMPS_SOURCE_DIR}')")
+endif()
+list(APPEND CMAKE_MODULE_PATH "${LAMMPS_SOURCE_DIR}/../cmake/Modules")
+include(CheckIncludeFileCXX)
+include(LAMMPSInterfacePlugin)
+
+file(GLOB GC_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/GRANULAR_COHESIVE/*.cpp)
+add_library(granularcohesiveplugin MODULE ${GC_SOURCES})
+target_include_directories(granularcohesiveplugin PRIVATE ${PROJECT_SOURCE_DIR}/src/GRANULAR_COHESIVE)
+target_link_libraries(granularcohesiveplugin PRIVATE lammps)
+set_target_properties(granularcohesiveplugin PROPERTIES PREFIX "" SUFFIX ".so")
+if(CMAKE_SYSTEM_NAME STREQUAL Darwin)
+  set_target_properties(granularcohesiveplugin PROPERTIES LINK_FLAGS "-Wl,-undefined,dynamic_lookup")
+else()
+  set_target_properties(granularcohesiveplugin PROPERTIES LINK_FLAGS "-rdynamic")
+endif()
+
+option(GC_ENABLE_TESTS "Build and register the tests (needs LAMMPS_BINARY_DIR)" OFF)
+if(GC_ENABLE_TESTS)
+  enable_testing()
+  add_subdirectory(unittest)
+endif()

@@ -1,0 +1,59 @@
+/* ----------------------------------------------------------------------
+   GRANULAR_COHESIVE package for LAMMPS: plugin registration.
+   One table lists every style of the package.
+------------------------------------------------------------------------- */
+
+#include "lammpsplugin.h"
+#include "version.h"
+
+#include "pair_granular_rognon.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+// factories with the signatures the plugin loader expects: v1 for pair
+// styles, v2 (with arguments) for fix and compute styles
+template <class STYLE> void *create_plain(void *lmp)
+{
+  return new STYLE(static_cast<LAMMPS *>(lmp));
+}
+
+template <class STYLE> void *create_with_args(void *lmp, int narg, char **arg)
+{
+  return new STYLE(static_cast<LAMMPS *>(lmp), narg, arg);
+}
+
+struct StyleEntry {
+  const char *style;
+  const char *name;
+  const char *info;
+  lammpsplugin_factory1 *plain;
+  lammpsplugin_factory2 *with_args;
+};
+
+const StyleEntry package_styles[] = {
+    {"pair", "granular/rognon", "Hertz contacts with Rognon cohesion and sliding friction",
+     &create_plain<PairGranularRognon>, nullptr},
+};
+
+}    // namespace
+
+extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
+{
+  auto register_plugin = (lammpsplugin_regfunc) regfunc;
+  for (const auto &entry : package_styles) {
+    lammpsplugin_t plugin;
+    plugin.version = LAMMPS_VERSION;
+    plugin.style = entry.style;
+    plugin.name = entry.name;
+    plugin.info = entry.info;
+    plugin.author = "GRANULAR_COHESIVE developers";
+    if (entry.plain)
+      plugin.creator.v1 = entry.plain;
+    else
+      plugin.creator.v2 = entry.with_args;
+    plugin.handle = handle;
+    (*register_plugin)(&plugin, lmp);
+  }
+}

@@ -1,0 +1,809 @@
+/* ----------------------------------------------------------------------
+   GRANULAR_COHESIVE package for LAMMPS
+
+   pair_style granular/rognon: Hertzian contacts with Rognon-type finite-range
+   cohesion, viscoelastic (Brilliantov) damping and linear-history sliding
+   friction.  The physics is in contact_kernels.h; this file owns the LAMMPS
+   side: coefficients, neighbor lists, contact history and restarts.
+------------------------------------------------------------------------- */
+
+#include "pair_granular_rognon.h"
+
+#include "atom.h"
+#include "citeme.h"
+#include "comm.h"
+#include "contact_kernels.h"
+#include "error.h"
+#include "fix.h"
+#include "fix_dummy.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "math_const.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+using namespace LAMMPS_NS;
+using namespace GranularCohesive;
+using MathConst::MY_PI;
+
+static const char cite_granular_cohesive[] =
+    "pair granular/rognon command: doi:10.48550/arXiv.2212.05022\n\n"
+    "@Article{NanHoy2022,\n"
+    " author = {K. Nan and R. S. Hoy},\n"
+    " title = {Ultraslow settling kinetics of frictional cohesive powders},\n"
+    " journal = {arXiv:2212.05022},\n"
+    " year = 2022\n"
+    "}\n\n"
+    "@Article{Rognon2006,\n"
+    " author = {P. G. Rognon and J.-N. Roux and D. Wolf and M. Naaim and F. Chevoir},\n"
+    " title = {Rheophysics of cohesive granular materials},\n"
+    " journal = {Europhys.\\ Lett.},\n"
+    " year = 2006,\n"
+    " volume = 74,\n"
+    " pages = {644--650}\n"
+    "}\n\n";
+
+// fixed IDs, so that a restart finds the contact history again (an ID with an
+// instance number would differ after "clear" and the history would be lost)
+static const char ID_DUMMY[] = "NEIGH_HISTORY_ROGNON_DUMMY";
+static const char ID_HISTORY[] = "NEIGH_HISTORY_ROGNON";
+
+// a contact should last this many steps at least
+static constexpr double STEPS_PER_CONTACT = 10.0;
+static constexpr double BIG = std::numeric_limits<double>::max();
+
+/* ---------------------------------------------------------------------- */
+
+PairGranularRognon::PairGranularRognon(LAMMPS *lmp) :
+    Pair(lmp), param(nullptr), fix_dummy(nullptr), fix_history(nullptr), maxrad(nullptr)
+{
+  if (lmp->citeme) lmp->citeme->add(cite_granular_cohesive);
+
+  single_enable = 1;
+  restartinfo = 1;
+  writedata = 1;
+  no_virial_fdotr_compute = 1;
+  centroidstressflag = CENTROID_NOTAVAIL;
+  finitecutflag = 1;
+
+  single_extra = 6;
+  svector = new double[single_extra];
+  neighprev = 0;
+
+  fncrit_mode = FNCRIT_SHIFTED;
+  dt = update->dt;
+  freeze_group_bit = 0;
+  any_cohesion = any_range = any_tangential = 0;
+  use_history = 0;
+  size_history = 0;
+  beyond_contact = 0;
+  nondefault_history_transfer = 0;
+
+  // placeholder for the history fix, so that its place in the fix list
+  // follows the input script; it is replaced in init_style()
+
+  if (modify->get_fix_by_id(ID_DUMMY) || modify->get_fix_by_id(ID_HISTORY))
+    error->all(FLERR, "Pair style granular/rognon can be defined only once");
+  fix_dummy = dynamic_cast<FixDummy *>(modify->add_fix(fmt::format("{} all DUMMY", ID_DUMMY)));
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairGranularRognon::~PairGranularRognon()
+{
+  if (copymode) return;
+
+  delete[] svector;
+  if (fix_history)
+    modify->delete_fix(ID_HISTORY);
+  else
+    modify->delete_fix(ID_DUMMY);
+
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(param);
+    delete[] maxrad;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranularRognon::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) setflag[i][j] = 0;
+
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  memory->create(param, n + 1, n + 1, "pair:param");
+  maxrad = new double[n + 1];
+  for (int i = 0; i <= n; i++) maxrad[i] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   pair_style granular/rognon [fncrit shifted|net]
+------------------------------------------------------------------------- */
+
+void PairGranularRognon::settings(int narg, char **arg)
+{
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "fncrit") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style granular/rognon fncrit", error);
+      if (strcmp(arg[iarg + 1], "shifted") == 0)
+        fncrit_mode = FNCRIT_SHIFTED;
+      else if (strcmp(arg[iarg + 1], "net") == 0)
+        fncrit_mode = FNCRIT_NET;
+      else
+        error->all(FLERR, "Unknown pair_style granular/rognon fncrit value {}: use shifted or net",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else
+      error->all(FLERR, "Unknown pair_style granular/rognon keyword {}", arg[iarg]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J kn K damp ETA [cohesion FC D] [tangential KT XGT MU]
+------------------------------------------------------------------------- */
+
+void PairGranularRognon::coeff(int narg, char **arg)
+{
+  if (narg < 2) error->all(FLERR, "Incorrect args for pair coefficients" + utils::errorurl(21));
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  Param p{};
+  bool have_kn = false, have_damp = false;
+
+  // read one non-negative value of keyword KEY
+  auto value = [&](int iarg, const char *key, const char *name) {
+    const double val = utils::numeric(FLERR, arg[iarg], false, lmp);
+    if (!std::isfinite(val) || (val < 0.0))
+      error->all(FLERR, "Pair_coeff granular/rognon {} {} must be >= 0, got {}", key, name,
+                 arg[iarg]);
+    return val;
+  };
+  auto require = [&](int iarg, int nvalues, const char *key, bool seen) {
+    if (seen) error->all(FLERR, "Pair_coeff granular/rognon keyword {} given twice", key);
+    if (iarg + nvalues >= narg)
+      utils::missing_cmd_args(FLERR, fmt::format("pair_coeff granular/rognon {}", key), error);
+  };
+
+  int iarg = 2;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "kn") == 0) {
+      require(iarg, 1, "kn", have_kn);
+      p.kn = value(iarg + 1, "kn", "stiffness");
+      if (p.kn == 0.0) error->all(FLERR, "Pair_coeff granular/rognon kn must be > 0");
+      have_kn = true;
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "damp") == 0) {
+      require(iarg, 1, "damp", have_damp);
+      p.eta_n0 = value(iarg + 1, "damp", "coefficient");
+      have_damp = true;
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "cohesion") == 0) {
+      require(iarg, 2, "cohesion", p.cohesion);
+      p.fc = value(iarg + 1, "cohesion", "force F_c");
+      p.range = value(iarg + 2, "cohesion", "range D");
+      p.cohesion = 1;
+      iarg += 3;
+    } else if (strcmp(arg[iarg], "tangential") == 0) {
+      require(iarg, 3, "tangential", p.tangential);
+      p.kt = value(iarg + 1, "tangential", "stiffness k_t");
+      p.x_gt = value(iarg + 2, "tangential", "damping ratio x_gt");
+      p.mu_s = value(iarg + 3, "tangential", "friction coefficient mu_s");
+      p.tangential = 1;
+      iarg += 4;
+    } else
+      error->all(FLERR, "Unknown pair_coeff granular/rognon keyword {}", arg[iarg]);
+  }
+  if (!have_kn) error->all(FLERR, "Pair_coeff granular/rognon requires keyword kn");
+  if (!have_damp) error->all(FLERR, "Pair_coeff granular/rognon requires keyword damp");
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++) {
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      param[i][j] = p;
+      setflag[i][j] = 1;
+      count++;
+    }
+  }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients" + utils::errorurl(21));
+}
+
+/* ----------------------------------------------------------------------
+   unset I,J from I,I and J,J: geometric mean of stiffnesses, damping,
+   cohesive force and friction, arithmetic mean of the range; a term given
+   for only one of the two types is absent for the pair
+------------------------------------------------------------------------- */
+
+void PairGranularRognon::mix_param(int i, int j)
+{
+  const Param &pi = param[i][i];
+  const Param &pj = param[j][j];
+  Param &p = param[i][j];
+  p = Param{};
+  p.kn = sqrt(pi.kn * pj.kn);
+  p.eta_n0 = sqrt(pi.eta_n0 * pj.eta_n0);
+  if (pi.cohesion && pj.cohesion) {
+    p.cohesion = 1;
+    p.fc = sqrt(pi.fc * pj.fc);
+    p.range = 0.5 * (pi.range + pj.range);
+  }
+  if (pi.tangential && pj.tangential) {
+    p.tangential = 1;
+    p.kt = sqrt(pi.kt * pj.kt);
+    p.x_gt = sqrt(pi.x_gt * pj.x_gt);
+    p.mu_s = sqrt(pi.mu_s * pj.mu_s);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   which terms the scene uses, from all explicitly set type pairs
+   (a mixed pair has a term only if both of its diagonal pairs have it)
+------------------------------------------------------------------------- */
+
+void PairGranularRognon::update_pair_flags()
+{
+  any_cohesion = any_range = any_tangential = 0;
+  const int n = atom->ntypes;
+  for (int i = 1; i <= n; i++) {
+    for (int j = i; j <= n; j++) {
+      if (!setflag[i][j]) continue;
+      Param &p = param[i][j];
+      if (p.cohesion && (p.fc > 0.0)) any_cohesion = 1;
+      if (p.cohesion && (p.fc > 0.0) && (p.range > 0.0)) any_range = 1;
+      if (p.tangential) any_tangential = 1;
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranularRognon::init_style()
+{
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
+    error->all(FLERR, "Pair style granular/rognon requires atom_style sphere");
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "Pair style granular/rognon requires comm_modify vel yes");
+  for (int m = 1; m < 4; m++) {
+    const double factor = force->special_lj[m];
+    if ((factor != 0.0) && (factor != 1.0))
+      error->all(FLERR, "Pair style granular/rognon supports special_bonds lj factors of 0 or 1 only");
+  }
+
+  update_pair_flags();
+  dt = update->dt;
+
+  // contact history: one record per contact, the sliding spring first
+
+  const int nhistory = any_tangential ? 3 : 0;
+  if (fix_history && (nhistory != size_history))
+    error->all(FLERR,
+               "Pair granular/rognon contact history changed size from {} to {} values between "
+               "runs: define all tangential terms before the first run",
+               size_history, nhistory);
+  use_history = (nhistory > 0) ? 1 : 0;
+  size_history = nhistory;
+
+  // a cohesion range reaches beyond contact: type-based cutoffs (init_one),
+  // and the history fix must keep the record of every listed pair
+
+  int request = NeighConst::REQ_DEFAULT;
+  if (!any_range) request |= NeighConst::REQ_SIZE;
+  if (use_history) request |= NeighConst::REQ_HISTORY;
+  neighbor->add_request(this, request);
+  beyond_contact = any_range;
+
+  if (use_history && !fix_history) {
+    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
+        ID_DUMMY, fmt::format("{} all NEIGH_HISTORY {}", ID_HISTORY, size_history), 1));
+    fix_history->pair = this;
+    fix_dummy = nullptr;
+  }
+
+  // fix freeze: a frozen grain acts as infinitely heavy
+
+  auto freeze = modify->get_fix_by_style("^freeze");
+  if (freeze.size() > 1) error->all(FLERR, "Only one fix freeze command at a time allowed");
+  freeze_group_bit = freeze.empty() ? 0 : freeze.front()->groupbit;
+
+  // largest radius of each type, for the cutoffs
+
+  const int ntypes = atom->ntypes;
+  std::vector<double> onerad(ntypes + 1, 0.0);
+  for (int i = 0; i < atom->nlocal; i++)
+    onerad[atom->type[i]] = MAX(onerad[atom->type[i]], atom->radius[i]);
+  MPI_Allreduce(onerad.data(), maxrad, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairGranularRognon::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0) {
+    if (!setflag[i][i] || !setflag[j][j])
+      error->all(FLERR, "Pair granular/rognon coefficients for types {} {} are not set", i, j);
+    mix_param(i, j);
+  }
+  Param &p = param[i][j];
+  p.fn0_shift = (fncrit_mode == FNCRIT_SHIFTED) ? 2.0 * p.fc : 0.0;
+  param[j][i] = p;
+
+  double reach = (p.cohesion && (p.fc > 0.0)) ? p.range : 0.0;
+  double cut = maxrad[i] + maxrad[j];
+  if ((maxrad[i] == 0.0) || (maxrad[j] == 0.0)) {
+    // a type without atoms: any finite cutoff will do, use the largest diameter
+    for (int k = 1; k <= atom->ntypes; k++) cut = MAX(cut, 2.0 * maxrad[k]);
+  }
+  return cut + reach;
+}
+
+/* ----------------------------------------------------------------------
+   warn when the time step is large against the shortest contact time
+------------------------------------------------------------------------- */
+
+void PairGranularRognon::setup()
+{
+  check_timestep();
+}
+
+void PairGranularRognon::check_timestep()
+{
+  const int ntypes = atom->ntypes;
+  const int nlocal = atom->nlocal;
+  double vmax = 0.0;
+  std::vector<double> onemass(ntypes + 1, BIG), minmass(ntypes + 1);
+  for (int i = 0; i < nlocal; i++) {
+    const double *v = atom->v[i];
+    const double *w = atom->omega[i];
+    const double speed = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) +
+        atom->radius[i] * sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    vmax = MAX(vmax, speed);
+    onemass[atom->type[i]] = MIN(onemass[atom->type[i]], atom->rmass[i]);
+  }
+  double vmax_all;
+  MPI_Allreduce(&vmax, &vmax_all, 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(onemass.data(), minmass.data(), ntypes + 1, MPI_DOUBLE, MPI_MIN, world);
+
+  // shortest half period among Hertz contacts (linearised at the overlap of a
+  // head-on collision at twice the fastest grain speed, or at the zero-load
+  // overlap), the cohesive spring F_c/D across the gap, and the damping time
+  double tmin = BIG;
+  int imin = 0, jmin = 0;
+  for (int i = 1; i <= ntypes; i++) {
+    for (int j = i; j <= ntypes; j++) {
+      if ((maxrad[i] == 0.0) || (maxrad[j] == 0.0)) continue;
+      const Param &p = param[i][j];
+      const double meff = minmass[i] * minmass[j] / (minmass[i] + minmass[j]);
+      const double reff = maxrad[i] * maxrad[j] / (maxrad[i] + maxrad[j]);
+      const double vrel = 2.0 * vmax_all;
+      double overlap = pow(1.25 * meff * vrel * vrel / (p.kn * sqrt(reff)), 0.4);
+      if (p.cohesion && (p.fc > 0.0))
+        overlap = MAX(overlap, rognon_equilibrium_overlap(p.kn, reff, p.fc));
+      double t = BIG;
+      if (overlap > 0.0) {
+        const double a = sqrt(reff * overlap);
+        t = MY_PI * sqrt(meff / (1.5 * p.kn * a));
+        if (p.eta_n0 > 0.0) t = MIN(t, STEPS_PER_CONTACT / (p.eta_n0 * a));
+      }
+      if (p.cohesion && (p.fc > 0.0) && (p.range > 0.0))
+        t = MIN(t, MY_PI * sqrt(meff * p.range / p.fc));
+      if (t < tmin) {
+        tmin = t;
+        imin = i;
+        jmin = j;
+      }
+    }
+  }
+  if ((comm->me == 0) && (tmin < BIG) && (update->dt > tmin / STEPS_PER_CONTACT))
+    error->warning(FLERR,
+                   "Pair granular/rognon: timestep {:.6g} is large against the contact time "
+                   "estimate {:.6g} of types {} {}: use a timestep below {:.6g}",
+                   update->dt, tmin, imin, jmin, tmin / STEPS_PER_CONTACT);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranularRognon::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  // a radius grown past the one used for the type-based cutoff would let
+  // cohesive partners slip through the neighbor list
+  if (any_range && (neighbor->ago == 0)) {
+    const int nlocal = atom->nlocal;
+    for (int i = 0; i < nlocal; i++)
+      if (atom->radius[i] > maxrad[atom->type[i]])
+        error->one(FLERR,
+                   "Pair granular/rognon: radius {} of atom {} exceeds the largest radius {} of "
+                   "type {} at the start of the run",
+                   atom->radius[i], atom->tag[i], maxrad[atom->type[i]], atom->type[i]);
+  }
+
+  using Kernel = void (PairGranularRognon::*)();
+  static constexpr Kernel kernels[2][2][2] = {
+      {{&PairGranularRognon::eval<0, 0, 0>, &PairGranularRognon::eval<0, 0, 1>},
+       {&PairGranularRognon::eval<0, 1, 0>, &PairGranularRognon::eval<0, 1, 1>}},
+      {{&PairGranularRognon::eval<1, 0, 0>, &PairGranularRognon::eval<1, 0, 1>},
+       {&PairGranularRognon::eval<1, 1, 0>, &PairGranularRognon::eval<1, 1, 1>}}};
+  (this->*kernels[any_cohesion][any_tangential][evflag ? 1 : 0])();
+}
+
+/* ----------------------------------------------------------------------
+   the contact loop, specialised on the terms present
+------------------------------------------------------------------------- */
+
+template <int COHESION, int SLIDING, int EVFLAG> void PairGranularRognon::eval()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double *special_lj = force->special_lj;
+  const bool history_update = (update->setupflag == 0);
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  int **firsttouch = SLIDING ? fix_history->firstflag : nullptr;
+  double **firsthistory = SLIDING ? fix_history->firstvalue : nullptr;
+
+  double evdwl = 0.0;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double radi = radius[i];
+    const Param *parami = param[type[i]];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    int *touch = SLIDING ? firsttouch[i] : nullptr;
+    double *allhistory = SLIDING ? firsthistory[i] : nullptr;
+
+    for (int jj = 0; jj < jnum; jj++) {
+      int j = jlist[jj];
+      if (special_lj[sbmask(j)] == 0.0) continue;
+      j &= NEIGHMASK;
+
+      const double delx = xi - x[j][0];
+      const double dely = yi - x[j][1];
+      const double delz = zi - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const double radj = radius[j];
+      const double radsum = radi + radj;
+      const Param &p = parami[type[j]];
+
+      if (rsq >= radsum * radsum) {
+        // not touching: friction springs are gone, cohesion may reach across the gap
+        if (SLIDING && touch[jj]) {
+          touch[jj] = 0;
+          double *history = &allhistory[size_history * jj];
+          for (int k = 0; k < size_history; k++) history[k] = 0.0;
+        }
+        if (COHESION) {
+          const double reach = radsum + p.range;
+          if (rsq < reach * reach) {
+            const double r = sqrt(rsq);
+            const double delta = radsum - r;
+            const double fscale = rognon_gap_force(p.fc, p.range, delta) / r;
+            const double fx = delx * fscale, fy = dely * fscale, fz = delz * fscale;
+            f[i][0] += fx;
+            f[i][1] += fy;
+            f[i][2] += fz;
+            if (newton_pair || (j < nlocal)) {
+              f[j][0] -= fx;
+              f[j][1] -= fy;
+              f[j][2] -= fz;
+            }
+            if (EVFLAG) {
+              if (eflag_either) evdwl = rognon_gap_energy(p.fc, p.range, delta);
+              ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
+            }
+          }
+        }
+        continue;
+      }
+
+      const double r = sqrt(rsq);
+      if (r == 0.0)
+        error->one(FLERR, "Pair granular/rognon: atoms {} and {} have coincident centres",
+                   tag[i], tag[j]);
+      const double rinv = 1.0 / r;
+      const double n[3] = {delx * rinv, dely * rinv, delz * rinv};
+      const double delta = radsum - r;
+      const double reff = radi * radj / radsum;
+      const double a = sqrt(reff * delta);
+
+      const double meff = effective_mass(i, j);
+
+      const double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+      const double vnn = dot3(vr, n);
+      const double eta_n = p.eta_n0 * meff * a;
+      const double fne = COHESION ? rognon_contact_force(p.kn, a, delta, p.fc) : p.kn * a * delta;
+      const double fntot = fne - eta_n * vnn;
+
+      double fx = fntot * n[0], fy = fntot * n[1], fz = fntot * n[2];
+
+      if (SLIDING && p.tangential) {
+        touch[jj] = 1;
+        double *history = &allhistory[size_history * jj];
+        double vtr[3];
+        contact_sliding_velocity(vr, vnn, n, radi, omega[i], radj, omega[j], vtr);
+        const double fn0 = fabs(fntot + p.fn0_shift);
+        double fs[3];
+        spring_dashpot_slider(history + HISTORY_SLIDING, n, vtr, p.kt, p.x_gt * eta_n,
+                              p.mu_s * fn0, dt, history_update, fs);
+        fx += fs[0];
+        fy += fs[1];
+        fz += fs[2];
+
+        // torque arm: distance from each centre to the contact plane
+        double nxf[3];
+        cross3(n, fs, nxf);
+        const double armi = radi - 0.5 * delta, armj = radj - 0.5 * delta;
+        torque[i][0] -= armi * nxf[0];
+        torque[i][1] -= armi * nxf[1];
+        torque[i][2] -= armi * nxf[2];
+        if (newton_pair || (j < nlocal)) {
+          torque[j][0] -= armj * nxf[0];
+          torque[j][1] -= armj * nxf[1];
+          torque[j][2] -= armj * nxf[2];
+        }
+      }
+
+      f[i][0] += fx;
+      f[i][1] += fy;
+      f[i][2] += fz;
+      if (newton_pair || (j < nlocal)) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+      }
+
+      if (EVFLAG) {
+        if (eflag_either)
+          evdwl = COHESION ? rognon_contact_energy(p.kn, a, delta, p.fc, p.range)
+                           : 0.4 * p.kn * a * delta * delta;
+        ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
+      }
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   restart: global settings, then the coefficients of every set I <= J
+------------------------------------------------------------------------- */
+
+void PairGranularRognon::write_restart_settings(FILE *fp)
+{
+  fwrite(&fncrit_mode, sizeof(int), 1, fp);
+  fwrite(&size_history, sizeof(int), 1, fp);
+}
+
+void PairGranularRognon::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &fncrit_mode, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &size_history, sizeof(int), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&fncrit_mode, 1, MPI_INT, 0, world);
+  MPI_Bcast(&size_history, 1, MPI_INT, 0, world);
+  // the history fix is created anew by init_style(), with the saved size
+  size_history = 0;
+}
+
+void PairGranularRognon::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++) {
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) {
+        const Param &p = param[i][j];
+        const double values[7] = {p.kn, p.eta_n0, p.fc, p.range, p.kt, p.x_gt, p.mu_s};
+        const int flags[2] = {p.cohesion, p.tangential};
+        fwrite(values, sizeof(double), 7, fp);
+        fwrite(flags, sizeof(int), 2, fp);
+      }
+    }
+  }
+}
+
+void PairGranularRognon::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++) {
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (!setflag[i][j]) continue;
+      double values[7];
+      int flags[2];
+      if (me == 0) {
+        utils::sfread(FLERR, values, sizeof(double), 7, fp, nullptr, error);
+        utils::sfread(FLERR, flags, sizeof(int), 2, fp, nullptr, error);
+      }
+      MPI_Bcast(values, 7, MPI_DOUBLE, 0, world);
+      MPI_Bcast(flags, 2, MPI_INT, 0, world);
+      Param &p = param[i][j];
+      p = Param{};
+      p.kn = values[0];
+      p.eta_n0 = values[1];
+      p.fc = values[2];
+      p.range = values[3];
+      p.kt = values[4];
+      p.x_gt = values[5];
+      p.mu_s = values[6];
+      p.cohesion = flags[0];
+      p.tangential = flags[1];
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   data file: the coefficients in pair_coeff syntax
+------------------------------------------------------------------------- */
+
+static std::string coeff_text(const PairGranularRognon::Param &p)
+{
+  std::string text = fmt::format("kn {:.16g} damp {:.16g}", p.kn, p.eta_n0);
+  if (p.cohesion) text += fmt::format(" cohesion {:.16g} {:.16g}", p.fc, p.range);
+  if (p.tangential) text += fmt::format(" tangential {:.16g} {:.16g} {:.16g}", p.kt, p.x_gt, p.mu_s);
+  return text;
+}
+
+void PairGranularRognon::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    fmt::print(fp, "{} {}\n", i, coeff_text(param[i][i]));
+}
+
+void PairGranularRognon::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      fmt::print(fp, "{} {} {}\n", i, j, coeff_text(param[i][j]));
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranularRognon::reset_dt()
+{
+  dt = update->dt;
+}
+
+/* ----------------------------------------------------------------------
+   reduced mass of a pair; a grain of the fix freeze group is immovable
+------------------------------------------------------------------------- */
+
+double PairGranularRognon::effective_mass(int i, int j) const
+{
+  const double *rmass = atom->rmass;
+  if (atom->mask[i] & freeze_group_bit) return rmass[j];
+  if (atom->mask[j] & freeze_group_bit) return rmass[i];
+  return rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+}
+
+/* ----------------------------------------------------------------------
+   position of J in the neighbor list of I, or -1
+------------------------------------------------------------------------- */
+
+int PairGranularRognon::find_neighbor_index(int i, int j)
+{
+  if (!list || (i >= list->inum + list->gnum)) return -1;
+  const int jnum = list->numneigh[i];
+  const int *jlist = list->firstneigh[i];
+  for (int k = 0; k < jnum; k++) {
+    neighprev++;
+    if (neighprev >= jnum) neighprev = 0;
+    if ((jlist[neighprev] & NEIGHMASK) == j) return neighprev;
+  }
+  return -1;
+}
+
+/* ----------------------------------------------------------------------
+   force and energy of one pair, reading but never changing the history
+   svector: 0-2 sliding force on I, 3 its magnitude, 4 overlap, 5 F_n0
+------------------------------------------------------------------------- */
+
+double PairGranularRognon::single(int i, int j, int itype, int jtype, double rsq,
+                                  double /*factor_coul*/, double factor_lj, double &fforce)
+{
+  fforce = 0.0;
+  for (int m = 0; m < single_extra; m++) svector[m] = 0.0;
+  if (factor_lj == 0.0) return 0.0;
+
+  const double radi = atom->radius[i], radj = atom->radius[j];
+  const double radsum = radi + radj;
+  const double r = sqrt(rsq);
+  const double delta = radsum - r;
+  const Param &p = param[itype][jtype];
+  const bool cohesive = p.cohesion && (p.fc > 0.0);
+  svector[4] = delta;
+
+  if (delta <= 0.0) {
+    if (!cohesive || (delta <= -p.range)) return 0.0;
+    fforce = rognon_gap_force(p.fc, p.range, delta) / r;
+    return rognon_gap_energy(p.fc, p.range, delta);
+  }
+  if (r == 0.0)
+    error->one(FLERR, "Pair granular/rognon: atoms {} and {} have coincident centres",
+               atom->tag[i], atom->tag[j]);
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **omega = atom->omega;
+
+  const double rinv = 1.0 / r;
+  const double n[3] = {(x[i][0] - x[j][0]) * rinv, (x[i][1] - x[j][1]) * rinv,
+                       (x[i][2] - x[j][2]) * rinv};
+  const double reff = radi * radj / radsum;
+  const double a = sqrt(reff * delta);
+  const double meff = effective_mass(i, j);
+
+  const double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+  const double vnn = dot3(vr, n);
+  const double eta_n = p.eta_n0 * meff * a;
+  const double fc = cohesive ? p.fc : 0.0;
+  const double fntot = rognon_contact_force(p.kn, a, delta, fc) - eta_n * vnn;
+  const double fn0 = fabs(fntot + p.fn0_shift);
+  fforce = fntot * rinv;
+  svector[5] = fn0;
+
+  if (use_history && p.tangential) {
+    const int jj = find_neighbor_index(i, j);
+    double spring[3] = {0.0, 0.0, 0.0};
+    if ((jj >= 0) && fix_history->firstvalue) {
+      const double *history = &fix_history->firstvalue[i][size_history * jj + HISTORY_SLIDING];
+      spring[0] = history[0];
+      spring[1] = history[1];
+      spring[2] = history[2];
+    }
+    double vtr[3];
+    contact_sliding_velocity(vr, vnn, n, radi, omega[i], radj, omega[j], vtr);
+    // a local copy of the spring and update = false: the history stays as it is
+    spring_dashpot_slider(spring, n, vtr, p.kt, p.x_gt * eta_n, p.mu_s * fn0, dt, false,
+                          svector);
+    svector[3] = sqrt(dot3(svector, svector));
+  }
+
+  return cohesive ? rognon_contact_energy(p.kn, a, delta, p.fc, p.range)
+                  : rognon_contact_energy(p.kn, a, delta, 0.0, 0.0);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairGranularRognon::memory_usage()
+{
+  const int n = atom->ntypes + 1;
+  return (double) n * n * (sizeof(Param) + sizeof(int) + sizeof(double));
+}

@@ -1,0 +1,87 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   GRANULAR_COHESIVE package for LAMMPS
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(granular/rognon,PairGranularRognon);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_GRANULAR_ROGNON_H
+#define LMP_PAIR_GRANULAR_ROGNON_H
+
+#include "pair.h"
+
+namespace LAMMPS_NS {
+
+class PairGranularRognon : public Pair {
+ public:
+  PairGranularRognon(class LAMMPS *);
+  ~PairGranularRognon() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void setup() override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+  void reset_dt() override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  double memory_usage() override;
+
+  // contact law of one type pair
+  struct Param {
+    double kn;          // Hertz stiffness: F = kn sqrt(R_eff) delta^(3/2)
+    double eta_n0;      // viscoelastic damping: eta_n = eta_n0 m_eff a
+    double fc;          // cohesive force at contact
+    double range;       // cohesion range D beyond contact
+    double kt;          // sliding spring stiffness
+    double x_gt;        // tangential damping eta_t = x_gt eta_n
+    double mu_s;        // sliding friction coefficient
+    double fn0_shift;   // added to the net normal force for the Coulomb limit
+    int cohesion;       // 1 if "cohesion" was given
+    int tangential;     // 1 if "tangential" was given
+  };
+
+  // index of the first history value of each friction term
+  static constexpr int HISTORY_SLIDING = 0;
+
+ protected:
+  enum { FNCRIT_SHIFTED, FNCRIT_NET };
+  int fncrit_mode;    // Coulomb limit convention, see doc/pair_granular_rognon.rst
+
+  Param **param;
+  double dt;
+  int freeze_group_bit;
+  int any_cohesion, any_range, any_tangential;
+
+  // history
+  int use_history;
+  int size_history;    // values per contact record
+  class FixDummy *fix_dummy;
+  class FixNeighHistory *fix_history;
+
+  // largest radius of each type, for the type-based neighbor cutoffs
+  double *maxrad;
+
+  int neighprev;    // search start for single()
+
+  void allocate();
+  void mix_param(int, int);
+  void update_pair_flags();
+  void check_timestep();
+  template <int COHESION, int SLIDING, int EVFLAG> void eval();
+  int find_neighbor_index(int, int);
+  double effective_mass(int, int) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,69 @@
+# Tests of the GRANULAR_COHESIVE plugin:
+#  - contact kernels alone (GoogleTest, no LAMMPS)
+#  - styles inside LAMMPS through its C++ API (GoogleTest + liblammps + plugin)
+#  - LAMMPS' own YAML force-style harness (test_pair_style of the LAMMPS build)
+#  - the same checks under MPI on 1, 2 and 4 ranks
+set(LAMMPS_BINARY_DIR "" CACHE PATH "LAMMPS build folder with liblammps and the test drivers")
+if(NOT EXISTS "${LAMMPS_BINARY_DIR}/liblammps.so")
+  message(FATAL_ERROR "LAMMPS_BINARY_DIR must be a LAMMPS build with BUILD_SHARED_LIBS=on "
+    "(got '${LAMMPS_BINARY_DIR}')")
+endif()
+find_package(GTest REQUIRED)
+find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec REQUIRED)
+
+add_library(liblammps SHARED IMPORTED)
+set_target_properties(liblammps PROPERTIES IMPORTED_LOCATION ${LAMMPS_BINARY_DIR}/liblammps.so)
+
+set(GC_TEST_ENVIRONMENT
+  "LAMMPS_PLUGIN_PATH=$<TARGET_FILE_DIR:granularcohesiveplugin>"
+  "LD_LIBRARY_PATH=${LAMMPS_BINARY_DIR}:$ENV{LD_LIBRARY_PATH}"
+  "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+  "OMPI_MCA_rmaps_base_oversubscribe=1" "OMP_NUM_THREADS=1")
+set(GC_TEST_INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/inputs)
+
+# physics kernels, no LAMMPS involved
+add_executable(test_contact_kernels test_contact_kernels.cpp)
+target_include_directories(test_contact_kernels PRIVATE ${PROJECT_SOURCE_DIR}/src/GRANULAR_COHESIVE)
+target_link_libraries(test_contact_kernels PRIVATE GTest::gtest_main)
+add_test(NAME Kernels COMMAND test_contact_kernels)
+
+# styles driven through the LAMMPS C++ API; the plugin is auto-loaded
+function(add_lammps_test name)
+  add_executable(${name} ${name}.cpp lammps_test_main.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${PROJECT_SOURCE_DIR}/src/GRANULAR_COHESIVE)
+  target_compile_definitions(${name} PRIVATE GC_TEST_INPUTS="${GC_TEST_INPUTS}")
+  target_link_libraries(${name} PRIVATE lammps liblammps GTest::gtest)
+  add_dependencies(${name} granularcohesiveplugin)
+endfunction()
+
+function(register_lammps_test name nprocs)
+  set(test_name ${name}_np${nprocs})
+  add_test(NAME ${test_name}
+    COMMAND ${MPIEXEC_EXECUTABLE} -np ${nprocs} $<TARGET_FILE:${name}>
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "${GC_TEST_ENVIRONMENT}"
+    PROCESSORS ${nprocs})
+endfunction()
+
+add_lammps_test(test_pair_granular_rognon)
+register_lammps_test(test_pair_granular_rognon 1)
+register_lammps_test(test_pair_granular_rognon 2)
+register_lammps_test(test_pair_granular_rognon 4)
+
+# LAMMPS' YAML harness, inputs in force-styles/
+file(GLOB GC_YAML_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/force-styles/*.yaml)
+foreach(yaml ${GC_YAML_TESTS})
+  get_filename_component(base ${yaml} NAME_WE)
+  if(base MATCHES "^fix-timestep-")
+    set(driver test_fix_timestep)
+    string(REGEX REPLACE "^fix-timestep-" "FixTimestep:" test_name ${base})
+  else()
+    set(driver test_pair_style)
+    string(REGEX REPLACE "^[a-z]+-pair-" "PairStyle:" test_name ${base})
+  endif()
+  add_test(NAME ${test_name}
+    COMMAND ${LAMMPS_BINARY_DIR}/${driver} ${yaml} -d ${CMAKE_CURRENT_SOURCE_DIR}/force-styles
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "${GC_TEST_ENVIRONMENT}")
+endforeach()
