@@ -59,6 +59,8 @@ static const char ID_HISTORY[] = "NEIGH_HISTORY_ROGNON";
 
 // a contact should last this many steps at least
 static constexpr double STEPS_PER_CONTACT = 10.0;
+// a head-on collision should not overlap deeper than this fraction of a radius
+static constexpr double MAX_OVERLAP_RATIO = 0.5;
 static constexpr double BIG = std::numeric_limits<double>::max();
 
 /* ---------------------------------------------------------------------- */
@@ -387,7 +389,7 @@ void PairGranularRognon::check_timestep()
   // shortest half period among Hertz contacts (linearised at the overlap of a
   // head-on collision at twice the fastest grain speed, or at the zero-load
   // overlap), the cohesive spring F_c/D across the gap, and the damping time
-  double tmin = BIG;
+  double tmin = BIG, overlap_ratio = 0.0;
   int imin = 0, jmin = 0;
   for (int i = 1; i <= ntypes; i++) {
     for (int j = i; j <= ntypes; j++) {
@@ -397,6 +399,7 @@ void PairGranularRognon::check_timestep()
       const double reff = maxrad[i] * maxrad[j] / (maxrad[i] + maxrad[j]);
       const double vrel = 2.0 * vmax_all;
       double overlap = pow(1.25 * meff * vrel * vrel / (p.kn * sqrt(reff)), 0.4);
+      overlap_ratio = MAX(overlap_ratio, overlap / MIN(maxrad[i], maxrad[j]));
       if (p.cohesion && (p.fc > 0.0))
         overlap = MAX(overlap, rognon_equilibrium_overlap(p.kn, reff, p.fc));
       double t = BIG;
@@ -414,6 +417,11 @@ void PairGranularRognon::check_timestep()
       }
     }
   }
+  if ((comm->me == 0) && (overlap_ratio > MAX_OVERLAP_RATIO))
+    error->warning(FLERR,
+                   "Pair granular/rognon: grain speeds up to {:.6g} let colliding grains overlap "
+                   "by {:.3g} of their radius",
+                   vmax_all, overlap_ratio);
   if ((comm->me == 0) && (tmin < BIG) && (update->dt > tmin / STEPS_PER_CONTACT))
     error->warning(FLERR,
                    "Pair granular/rognon: timestep {:.6g} is large against the contact time "

@@ -1,0 +1,613 @@
+/* ----------------------------------------------------------------------
+   GRANULAR_COHESIVE: pair_style granular/rognon inside LAMMPS.
+   Every test runs on all ranks of MPI_COMM_WORLD (ctest: 1, 2 and 4 ranks).
+------------------------------------------------------------------------- */
+
+#include "lammps_test_util.h"
+
+#include "contact_kernels.h"
+#include "domain.h"
+#include "force.h"
+#include "neighbor.h"
+#include "pair.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+using GcTest::Lammps;
+using GcTest::max_relative_difference;
+
+namespace {
+
+const double PI = 3.14159265358979323846;
+
+// random bidisperse grains (d = 1.0 and 1.4, m_small = 1) with overlaps,
+// gaps, velocities and spins in a periodic 7^3 box: inputs/in.make_packing
+std::string packing(const std::string &newton = "on")
+{
+  return "units lj\n"
+         "atom_style sphere\n"
+         "atom_modify map array\n"
+         "comm_modify vel yes\n"
+         "newton " +
+      newton + "\nread_data " GC_TEST_INPUTS "/data.granular\ntimestep 0.001\n";
+}
+
+// two grains of diameter d1, d2 (density 6/pi) on the x axis, centres r apart,
+// in a big non-periodic box, with no time integration
+std::string two_grains(double d1, double d2, double r)
+{
+  return fmt::format("units lj\n"
+                     "atom_style sphere\n"
+                     "atom_modify map array\n"
+                     "boundary f f f\n"
+                     "comm_modify vel yes\n"
+                     "region box block -10 10 -10 10 -10 10\n"
+                     "create_box 2 box\n"
+                     "create_atoms 1 single 0 0 0\n"
+                     "create_atoms 2 single {} 0 0\n"
+                     "set type 1 diameter {}\n"
+                     "set type 2 diameter {}\n"
+                     "set group all density 1.909859317102744\n"
+                     "timestep 0.001\n",
+                     r, d1, d2);
+}
+
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   stock pair granular is the oracle at F_c = 0
+------------------------------------------------------------------------- */
+
+struct OracleResult {
+  std::vector<double> f0, t0, f1, t1, x1;
+};
+
+static OracleResult run_oracle_case(const std::string &newton, const std::string &pair)
+{
+  Lammps lmp;
+  lmp.commands(packing(newton));
+  lmp.commands(pair);
+  lmp.commands("fix 1 all nve/sphere\nrun 0 post no");
+  OracleResult out;
+  out.f0 = lmp.gather("f");
+  out.t0 = lmp.gather("torque");
+  lmp.commands("run 1000 post no");
+  out.f1 = lmp.gather("f");
+  out.t1 = lmp.gather("torque");
+  out.x1 = lmp.gather("x");
+  EXPECT_GT(lmp->atom->natoms, 100);
+  return out;
+}
+
+class StockOracle : public ::testing::TestWithParam<const char *> {};
+
+TEST_P(StockOracle, ForcesAndTorquesMatchPairGranular)
+{
+  const std::string newton = GetParam();
+  auto stock = run_oracle_case(newton,
+                               "pair_style granular\n"
+                               "pair_coeff * * hertz 1000 50 damping viscoelastic "
+                               "tangential linear_history 285.7 0.5 0.5");
+  auto ours = run_oracle_case(newton,
+                              "pair_style granular/rognon\n"
+                              "pair_coeff * * kn 1000 damp 50 tangential 285.7 0.5 0.5");
+  const double df0 = max_relative_difference(stock.f0, ours.f0);
+  const double dt0 = max_relative_difference(stock.t0, ours.t0);
+  const double df1 = max_relative_difference(stock.f1, ours.f1);
+  const double dt1 = max_relative_difference(stock.t1, ours.t1);
+  const double dx1 = max_relative_difference(stock.x1, ours.x1);
+  if (GcTest::comm_rank() == 0)
+    fmt::print("oracle (newton {}): step 0 force {:.3g} torque {:.3g}; step 1000 force {:.3g} "
+               "torque {:.3g} position {:.3g}\n",
+               newton, df0, dt0, df1, dt1, dx1);
+  EXPECT_LE(df0, 1e-12);
+  EXPECT_LE(dt0, 1e-12);
+  EXPECT_LE(df1, 1e-6);
+  EXPECT_LE(dt1, 1e-6);
+  EXPECT_LE(dx1, 1e-10);
+}
+
+INSTANTIATE_TEST_SUITE_P(Newton, StockOracle, ::testing::Values("on", "off"));
+
+/* ----------------------------------------------------------------------
+   analytic single contacts
+------------------------------------------------------------------------- */
+
+TEST(SingleContact, CohesiveForceAndEnergyFollowTheRognonLaw)
+{
+  const double kn = 1000.0, fc = 0.01, range = 0.02, reff = 0.25;
+  for (double delta : {-0.03, -0.02, -0.015, -0.005, 0.0, 0.002, 0.01}) {
+    Lammps lmp;
+    lmp.commands(two_grains(1.0, 1.0, 1.0 - delta));
+    lmp.commands("pair_style granular/rognon\n"
+                 "pair_coeff * * kn 1000 damp 200 cohesion 0.01 0.02\n"
+                 "thermo_style custom step pe\n"
+                 "run 0 post no");
+    auto f = lmp.gather("f");
+    double expected_force = 0.0, expected_energy = 0.0;
+    if (delta > 0.0) {
+      const double a = sqrt(reff * delta);
+      expected_force = kn * a * delta - fc;
+      expected_energy = 0.4 * kn * a * delta * delta - fc * delta - 0.5 * fc * range;
+    } else if (delta > -range) {
+      expected_force = -fc * (1.0 + delta / range);
+      expected_energy = -fc * (delta + 0.5 * delta * delta / range) - 0.5 * fc * range;
+    }
+    // atom 2 sits at +x: a repulsive force pushes it to +x
+    EXPECT_NEAR(f[3], expected_force, 1e-14) << "delta " << delta;
+    EXPECT_NEAR(f[0], -expected_force, 1e-14) << "delta " << delta;
+    EXPECT_NEAR(lmp.thermo("pe") * 2.0, expected_energy, 1e-14) << "delta " << delta;
+  }
+}
+
+TEST(SingleContact, PullOffForceIsFc)
+{
+  // largest attraction over a sweep through contact and across the gap
+  double fmin = 0.0;
+  for (int k = -50; k <= 50; k++) {
+    const double delta = 0.0004 * k;
+    Lammps lmp;
+    lmp.commands(two_grains(1.0, 1.4, 1.2 - delta));
+    lmp.commands("pair_style granular/rognon\n"
+                 "pair_coeff * * kn 1000 damp 200 cohesion 0.01 0.01\n"
+                 "run 0 post no");
+    fmin = std::min(fmin, lmp.gather("f")[3]);
+  }
+  EXPECT_NEAR(fmin, -0.01, 1e-15);
+}
+
+TEST(SingleContact, ZeroLoadOverlapCarriesNoForce)
+{
+  const double reff = 0.5 * 0.7 / 1.2;
+  const double delta_eq = LAMMPS_NS::GranularCohesive::rognon_equilibrium_overlap(1000.0, reff, 0.01);
+  Lammps lmp;
+  lmp.commands(two_grains(1.0, 1.4, 1.2 - delta_eq));
+  lmp.commands("pair_style granular/rognon\n"
+               "pair_coeff * * kn 1000 damp 200 cohesion 0.01 0.01\n"
+               "run 0 post no");
+  EXPECT_NEAR(lmp.gather("f")[3], 0.0, 1e-15);
+}
+
+// sliding spring with the grains held in place: F_t = -(k_t n dt + eta_t) v_t
+// until the Coulomb limit mu_s F_n0 with F_n0 = |F_ne + F_damp + 2 F_c|
+TEST(SingleContact, TangentialSpringGrowsThenSaturatesAtTheCoulombLimit)
+{
+  const double kn = 1000.0, eta_n0 = 50.0, fc = 0.05, kt = 285.7, xgt = 0.5, mus = 0.5;
+  const double delta = 0.01, reff = 0.25, meff = 0.5, vt = 0.2, dt = 0.001;
+  for (const char *mode : {"shifted", "net"}) {
+    Lammps lmp;
+    lmp.commands(two_grains(1.0, 1.0, 1.0 - delta));
+    lmp.commands(fmt::format("pair_style granular/rognon fncrit {}\n"
+                             "pair_coeff * * kn {} damp {} cohesion {} 0.01 tangential {} {} {}\n"
+                             "velocity all set 0.0 0.0 0.0\n"
+                             "set atom 2 vx 0.0 vy {}\n"
+                             "thermo 1",
+                             mode, kn, eta_n0, fc, kt, xgt, mus, -vt));
+    const double a = sqrt(reff * delta);
+    const double fne = kn * a * delta - fc;
+    const double fn0 = std::string(mode) == "shifted" ? std::fabs(fne + 2.0 * fc) : std::fabs(fne);
+    const double eta_t = xgt * eta_n0 * meff * a;
+    const double flimit = mus * fn0;
+    bool saturated = false;
+    for (int nstep = 1; nstep <= 200; nstep++) {
+      lmp.commands("run 1 post no");
+      // the spring has grown over all steps so far (setup steps do not add)
+      const double trial = (kt * nstep * dt + eta_t) * vt;
+      const double expected = std::min(trial, flimit);
+      auto f = lmp.gather("f");
+      auto t = lmp.gather("torque");
+      // atom 1 sees v_t = +vt along y relative to atom 2: friction along -y
+      ASSERT_NEAR(f[1], -expected, 1e-12) << mode << " step " << nstep;
+      ASSERT_NEAR(f[0], -fne, 1e-12);
+      // T_i = -(R_i - delta/2) n x F_t with n = -x for atom 1
+      ASSERT_NEAR(t[2], -(0.5 - 0.5 * delta) * expected, 1e-12);
+      ASSERT_NEAR(t[5], -(0.5 - 0.5 * delta) * expected, 1e-12);
+      if (trial > flimit) saturated = true;
+    }
+    EXPECT_TRUE(saturated) << mode;
+  }
+}
+
+// head-on binary collision against an independent integration of
+// m_eff x'' = -k_n sqrt(R_eff) x^3/2 - eta_n0 m_eff sqrt(R_eff x) x'
+static void reference_collision(double kn, double eta_n0, double v0, double &tcontact,
+                                double &restitution)
+{
+  const double reff = 0.25, h = 1e-7;
+  double x = 0.0, u = v0, t = 0.0;
+  auto accel = [&](double xx, double uu) {
+    if (xx <= 0.0) return 0.0;
+    return -kn * sqrt(reff) * pow(xx, 1.5) / 0.5 - eta_n0 * sqrt(reff * xx) * uu;
+  };
+  do {
+    const double k1x = u, k1u = accel(x, u);
+    const double k2x = u + 0.5 * h * k1u, k2u = accel(x + 0.5 * h * k1x, u + 0.5 * h * k1u);
+    const double k3x = u + 0.5 * h * k2u, k3u = accel(x + 0.5 * h * k2x, u + 0.5 * h * k2u);
+    const double k4x = u + h * k3u, k4u = accel(x + h * k3x, u + h * k3u);
+    x += h / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    u += h / 6.0 * (k1u + 2 * k2u + 2 * k3u + k4u);
+    t += h;
+  } while (x > 0.0 || t < 10 * h);
+  tcontact = t;
+  restitution = -u / v0;
+}
+
+TEST(SingleContact, HertzContactTimeAndRestitution)
+{
+  const double kn = 1000.0, v0 = 0.1, dt = 2e-5;
+  for (double eta_n0 : {0.0, 50.0, 200.0}) {
+    Lammps lmp;
+    lmp.commands(two_grains(1.0, 1.0, 1.0));
+    lmp.commands(fmt::format("pair_style granular/rognon\n"
+                             "pair_coeff * * kn {} damp {}\n"
+                             "timestep {}\n"
+                             "set atom 1 vx {}\n"
+                             "set atom 2 vx {}\n"
+                             "fix 1 all nve/sphere\n"
+                             "run 0 post no",
+                             kn, eta_n0, dt, 0.5 * v0, -0.5 * v0));
+    int contact_steps = 0;
+    while (true) {
+      lmp.commands("run 100 post no");
+      auto x = lmp.gather("x");
+      if (x[3] - x[0] < 1.0) {
+        contact_steps += 100;
+      } else if (contact_steps > 0) {
+        break;
+      }
+      ASSERT_LT(contact_steps, 200000);
+    }
+    // refine: the contact lasted between contact_steps - 100 and + 100 steps
+    auto v = lmp.gather("v");
+    const double restitution = (v[3] - v[0]) / v0;
+    double tref, eref;
+    reference_collision(kn, eta_n0, v0, tref, eref);
+    EXPECT_NEAR(restitution, eref, 2e-4) << "eta_n0 " << eta_n0;
+    EXPECT_NEAR(contact_steps * dt, tref, 2 * 100 * dt) << "eta_n0 " << eta_n0;
+    if (eta_n0 == 0.0) {
+      // Hertz: t_c = 2.868 (m_eff^2 / (R_eff E*^2 v))^(1/5) with k_n = 4/3 E*
+      const double estar = 0.75 * kn;
+      const double thertz = 2.868 * pow(0.25 / (0.25 * estar * estar * v0), 0.2);
+      EXPECT_NEAR(tref, thertz, 2e-3 * thertz);
+      EXPECT_NEAR(restitution, 1.0, 1e-4);
+    }
+    if (GcTest::comm_rank() == 0)
+      fmt::print("collision eta_n0 {}: e = {:.5f} (reference {:.5f}), t_c = {:.4f} (reference "
+                 "{:.4f})\n",
+                 eta_n0, restitution, eref, contact_steps * dt, tref);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   no cohesive partner is ever missed: forces of a moving cohesive packing
+   against an all-pairs sum, with a neighbor skin smaller than the range
+------------------------------------------------------------------------- */
+
+static void expect_forces_match_all_pairs(Lammps &lmp, double fc, double range, double kn)
+{
+  auto x = lmp.gather("x");
+  auto f = lmp.gather("f");
+  auto rad = lmp.gather("radius", 1);
+  const int n = static_cast<int>(rad.size());
+  const double *prd = lmp->domain->prd;
+  std::vector<double> fref(3 * n, 0.0);
+  int cohesive_gaps = 0;
+  for (int i = 0; i < n; i++) {
+    for (int j = i + 1; j < n; j++) {
+      double del[3];
+      for (int d = 0; d < 3; d++) {
+        del[d] = x[3 * i + d] - x[3 * j + d];
+        del[d] -= prd[d] * std::round(del[d] / prd[d]);
+      }
+      const double r = sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
+      const double delta = rad[i] + rad[j] - r;
+      double fpair = 0.0;
+      if (delta > 0.0) {
+        const double reff = rad[i] * rad[j] / (rad[i] + rad[j]);
+        fpair = kn * sqrt(reff * delta) * delta - fc;
+      } else if (delta > -range) {
+        fpair = -fc * (1.0 + delta / range);
+        cohesive_gaps++;
+      }
+      for (int d = 0; d < 3; d++) {
+        fref[3 * i + d] += fpair * del[d] / r;
+        fref[3 * j + d] -= fpair * del[d] / r;
+      }
+    }
+  }
+  EXPECT_GT(cohesive_gaps, 0);
+  double worst = 0.0;
+  for (int k = 0; k < 3 * n; k++) worst = std::max(worst, std::fabs(f[k] - fref[k]));
+  EXPECT_LT(worst, 1e-10 * fc + 1e-12);
+}
+
+class CohesiveRange : public ::testing::TestWithParam<double> {};
+
+TEST_P(CohesiveRange, NoPartnerIsMissedAcrossReneighboring)
+{
+  const double small_diameter = GetParam();    // 1.0: bidisperse, 0.1: size ratio 10
+  Lammps lmp;
+  lmp.commands(packing());
+  lmp.commands(fmt::format("set type 1 diameter {}\n"
+                           "velocity all scale 1.0\n"
+                           "neighbor 0.02 bin\n"
+                           "neigh_modify every 1 delay 0 check yes\n"
+                           "pair_style granular/rognon\n"
+                           "pair_coeff * * kn 1000 damp 0 cohesion 0.2 0.1\n"
+                           "fix 1 all nve/sphere\n"
+                           "timestep 0.002\n"
+                           "run 0 post no",
+                           small_diameter));
+  for (int block = 0; block < 8; block++) {
+    expect_forces_match_all_pairs(lmp, 0.2, 0.1, 1000.0);
+    lmp.commands("run 250 post no");
+  }
+  expect_forces_match_all_pairs(lmp, 0.2, 0.1, 1000.0);
+  EXPECT_GT(lmp->neighbor->ncalls, 3);
+}
+
+INSTANTIATE_TEST_SUITE_P(SizeRatio, CohesiveRange, ::testing::Values(1.0, 0.1));
+
+/* ----------------------------------------------------------------------
+   1 rank against all ranks, and restart continuation
+------------------------------------------------------------------------- */
+
+static const char FULL_MODEL[] = "pair_style granular/rognon\n"
+                                 "pair_coeff 1 1 kn 1000 damp 200 cohesion 0.01 0.02 "
+                                 "tangential 285.7 0.5 0.5\n"
+                                 "pair_coeff 2 2 kn 800 damp 150 cohesion 0.02 0.01 "
+                                 "tangential 250 0.4 0.6\n"
+                                 "fix 1 all nve/sphere\n";
+
+TEST(Parallel, AllRanksAgreeWithOneRank)
+{
+  std::vector<double> xs, fs, ts;
+  {
+    Lammps serial(MPI_COMM_SELF);
+    serial.commands(packing());
+    serial.commands(FULL_MODEL);
+    serial.commands("run 1000 post no");
+    xs = serial.gather("x");
+    fs = serial.gather("f");
+    ts = serial.gather("torque");
+  }
+  Lammps lmp;
+  lmp.commands(packing());
+  lmp.commands(FULL_MODEL);
+  lmp.commands("run 1000 post no");
+  EXPECT_LE(max_relative_difference(xs, lmp.gather("x")), 1e-12);
+  EXPECT_LE(max_relative_difference(fs, lmp.gather("f")), 1e-9);
+  EXPECT_LE(max_relative_difference(ts, lmp.gather("torque")), 1e-9);
+}
+
+TEST(Restart, ContinuationMatchesTheUninterruptedRun)
+{
+  const std::string file = fmt::format("rognon_np{}.restart", GcTest::comm_size());
+  std::vector<double> x_ref, f_ref, t_ref;
+  {
+    Lammps lmp;
+    lmp.commands(packing());
+    lmp.commands(FULL_MODEL);
+    lmp.commands("run 500 post no\nwrite_restart " + file + "\nrun 500 post no");
+    x_ref = lmp.gather("x");
+    f_ref = lmp.gather("f");
+    t_ref = lmp.gather("torque");
+  }
+  Lammps lmp;
+  lmp.commands("read_restart " + file +
+               "\ncomm_modify vel yes\nfix 1 all nve/sphere\nrun 500 post no");
+  EXPECT_LE(max_relative_difference(x_ref, lmp.gather("x")), 1e-14);
+  EXPECT_LE(max_relative_difference(f_ref, lmp.gather("f")), 1e-12);
+  EXPECT_LE(max_relative_difference(t_ref, lmp.gather("torque")), 1e-12);
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (GcTest::comm_rank() == 0) std::remove(file.c_str());
+}
+
+/* ----------------------------------------------------------------------
+   bad input gets an error that names the offending word
+------------------------------------------------------------------------- */
+
+TEST(BadInput, ErrorsNameTheOffendingKeyword)
+{
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"pair_style granular/rognon bogus", "bogus"},
+      {"pair_style granular/rognon fncrit", "fncrit"},
+      {"pair_style granular/rognon fncrit maybe", "maybe"},
+      {"pair_coeff * * kn 1000", "damp"},
+      {"pair_coeff * * damp 10", "kn"},
+      {"pair_coeff * * kn -5 damp 10", "kn"},
+      {"pair_coeff * * kn 0 damp 10", "kn"},
+      {"pair_coeff * * kn 1000 damp -1", "damp"},
+      {"pair_coeff * * kn 1000 damp 10 cohesion 0.01", "cohesion"},
+      {"pair_coeff * * kn 1000 damp 10 cohesion -0.01 0.01", "cohesion"},
+      {"pair_coeff * * kn 1000 damp 10 cohesion 0.01 abc", "abc"},
+      {"pair_coeff * * kn 1000 damp 10 tangential 1 2", "tangential"},
+      {"pair_coeff * * kn 1000 damp 10 tangential 1 2 -3", "tangential"},
+      {"pair_coeff * * kn 1000 damp 10 kn 5", "kn"},
+      {"pair_coeff * * kn 1000 damp 10 rolling 1 2 3", "rolling"},
+      {"pair_coeff 1 3 kn 1000 damp 10", "3"},
+  };
+  for (const auto &c : cases) {
+    Lammps lmp;
+    lmp.commands(packing());
+    if (c.first.rfind("pair_coeff", 0) == 0) lmp.commands("pair_style granular/rognon");
+    const std::string message = lmp.error_of(c.first);
+    EXPECT_NE(message.find(c.second), std::string::npos)
+        << "command: " << c.first << "\nmessage: " << message;
+  }
+}
+
+TEST(BadInput, SetupErrors)
+{
+  {
+    Lammps lmp;
+    lmp.commands("units lj\natom_style atomic\nregion box block 0 5 0 5 0 5\ncreate_box 1 box\n"
+                 "create_atoms 1 single 1 1 1\nmass 1 1.0\npair_style granular/rognon\n"
+                 "pair_coeff * * kn 1000 damp 10");
+    EXPECT_NE(lmp.error_of("run 0").find("atom_style sphere"), std::string::npos);
+  }
+  {
+    Lammps lmp;
+    lmp.commands(packing());
+    lmp.commands("comm_modify vel no\npair_style granular/rognon\npair_coeff * * kn 1000 damp 10");
+    EXPECT_NE(lmp.error_of("run 0").find("comm_modify vel yes"), std::string::npos);
+  }
+  {
+    Lammps lmp;
+    lmp.commands(packing());
+    lmp.commands("pair_style granular/rognon\npair_coeff 1 1 kn 1000 damp 10");
+    EXPECT_NE(lmp.error_of("run 0").find("not set"), std::string::npos);
+  }
+  {
+    // the history record cannot grow after the first run
+    Lammps lmp;
+    lmp.commands(packing());
+    lmp.commands("pair_style granular/rognon\npair_coeff * * kn 1000 damp 10 tangential 1 1 1\n"
+                 "run 0 post no\npair_coeff * * kn 1000 damp 10");
+    EXPECT_NE(lmp.error_of("run 0").find("history changed size"), std::string::npos);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   hard cases: finite results or clear errors, never NaN
+------------------------------------------------------------------------- */
+
+static bool all_finite(const std::vector<double> &values)
+{
+  for (double value : values)
+    if (!std::isfinite(value)) return false;
+  return true;
+}
+
+TEST(HardCases, DeepOverlapIsFinite)
+{
+  Lammps lmp;
+  lmp.commands(two_grains(1.0, 1.0, 0.05));
+  lmp.commands("pair_style granular/rognon\n"
+               "pair_coeff * * kn 1000 damp 200 cohesion 0.01 0.01 tangential 285.7 0.5 0.5\n"
+               "set atom 1 vy 0.3 omega 0 0 2\n"
+               "fix 1 all nve/sphere\ntimestep 1e-5\nrun 10 post no");
+  EXPECT_TRUE(all_finite(lmp.gather("f")));
+  EXPECT_TRUE(all_finite(lmp.gather("torque")));
+  EXPECT_TRUE(all_finite(lmp.gather("x")));
+}
+
+TEST(HardCases, CoincidentCentresAreAnErrorNamingTheAtoms)
+{
+  // error->one() ends a run on one rank: use a single-rank instance
+  Lammps lmp(MPI_COMM_SELF);
+  lmp.commands(two_grains(1.0, 1.0, 0.0));
+  lmp.commands("pair_style granular/rognon\npair_coeff * * kn 1000 damp 200");
+  const std::string message = lmp.error_of("run 0 post no");
+  EXPECT_NE(message.find("atoms 1 and 2"), std::string::npos) << message;
+  EXPECT_NE(message.find("coincident"), std::string::npos) << message;
+}
+
+// run the commands with the screen output in a file; returns that output
+static std::string screen_output_of(const std::string &commands, std::vector<double> &forces)
+{
+  const std::string screen = fmt::format("screen_np{}.txt", GcTest::comm_size());
+  {
+    LAMMPS_NS::LAMMPS::argv args = {"gc_test", "-log",   "none",         "-echo",
+                                    "none",    "-screen", screen.c_str(), "-nocite"};
+    LAMMPS_NS::LAMMPS lmp(args, MPI_COMM_WORLD);
+    std::istringstream lines(commands);
+    std::string line;
+    while (std::getline(lines, line)) lmp.input->one(line);
+    forces.resize(3 * lmp.atom->natoms);
+    lammps_gather_atoms(&lmp, "f", 1, 3, forces.data());
+  }
+  std::string text;
+  if (GcTest::comm_rank() == 0) {
+    std::ifstream in(screen);
+    text.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::remove(screen.c_str());
+  }
+  return text;
+}
+
+static const char COHESIVE_FRICTIONAL[] =
+    "pair_style granular/rognon\n"
+    "pair_coeff * * kn 1000 damp 200 cohesion 0.01 0.01 tangential 285.7 0.5 0.5\n"
+    "fix 1 all nve/sphere\n";
+
+TEST(HardCases, HugeVelocitiesStayFiniteAndWarn)
+{
+  std::vector<double> f;
+  const std::string text = screen_output_of(
+      packing() + "velocity all scale 1.0e4\n" + COHESIVE_FRICTIONAL + "run 20 post no", f);
+  EXPECT_TRUE(all_finite(f));
+  if (GcTest::comm_rank() == 0) EXPECT_NE(text.find("overlap by"), std::string::npos) << text;
+}
+
+TEST(HardCases, TimestepNearTheStabilityLimitWarns)
+{
+  std::vector<double> f;
+  std::string text =
+      screen_output_of(packing() + COHESIVE_FRICTIONAL + "timestep 0.05\nrun 0 post no", f);
+  if (GcTest::comm_rank() == 0)
+    EXPECT_NE(text.find("timestep 0.05 is large against the contact time"), std::string::npos)
+        << text;
+  text = screen_output_of(packing() + COHESIVE_FRICTIONAL + "timestep 0.001\nrun 0 post no", f);
+  if (GcTest::comm_rank() == 0) EXPECT_EQ(text.find("WARNING"), std::string::npos) << text;
+}
+
+TEST(HardCases, ZeroRangeMeansCohesionOnlyInContact)
+{
+  for (double delta : {-1e-9, 1e-6}) {
+    Lammps lmp;
+    lmp.commands(two_grains(1.0, 1.0, 1.0 - delta));
+    lmp.commands("pair_style granular/rognon\npair_coeff * * kn 1000 damp 200 cohesion 0.01 0\n"
+                 "run 0 post no");
+    const double expected = (delta > 0.0) ? 1000.0 * sqrt(0.25 * delta) * delta - 0.01 : 0.0;
+    EXPECT_NEAR(lmp.gather("f")[3], expected, 1e-15);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   conservative limit: NVE energy drift shrinks with the time step
+------------------------------------------------------------------------- */
+
+static double energy_drift(const std::string &coeff, double dt, int nsteps)
+{
+  Lammps lmp;
+  lmp.commands(packing());
+  lmp.commands(fmt::format("velocity all scale 1.0\n"
+                           "pair_style granular/rognon\n"
+                           "pair_coeff * * {}\n"
+                           "fix 1 all nve/sphere\n"
+                           "timestep {}\n"
+                           "thermo_style custom step ke pe\n"
+                           "run 0 post no",
+                           coeff, dt));
+  const double e0 = lmp.thermo("ke") + lmp.thermo("pe");
+  double worst = 0.0;
+  for (int block = 0; block < 20; block++) {
+    lmp.commands(fmt::format("run {} post no", nsteps / 20));
+    worst = std::max(worst, std::fabs(lmp.thermo("ke") + lmp.thermo("pe") - e0));
+  }
+  return worst / std::fabs(e0);
+}
+
+// 1e4 and 2e4 steps: the same simulated time with dt and dt / 2
+class Conservative : public ::testing::TestWithParam<const char *> {};
+
+TEST_P(Conservative, EnergyDriftIsBoundedAndShrinksWithTheTimeStep)
+{
+  const double drift1 = energy_drift(GetParam(), 0.002, 10000);
+  const double drift2 = energy_drift(GetParam(), 0.001, 20000);
+  const double order = log(drift1 / drift2) / log(2.0);
+  if (GcTest::comm_rank() == 0)
+    fmt::print("NVE drift ({}): dt 0.002 -> {:.3e}, dt 0.001 -> {:.3e}, observed order {:.2f}\n",
+               GetParam(), drift1, drift2, order);
+  EXPECT_LT(drift1, 1e-3);
+  EXPECT_GT(order, 1.3);
+}
+
+INSTANTIATE_TEST_SUITE_P(Model, Conservative,
+                         ::testing::Values("kn 1000 damp 0", "kn 1000 damp 0 cohesion 0.05 0.05"));
