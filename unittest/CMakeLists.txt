@@ -63,7 +63,7 @@ foreach(yaml ${GC_YAML_TESTS})
     string(REGEX REPLACE "^[a-z]+-pair-" "PairStyle:" test_name ${base})
   endif()
   add_test(NAME ${test_name}
-    COMMAND ${LAMMPS_BINARY_DIR}/${driver} ${yaml} -d ${CMAKE_CURRENT_SOURCE_DIR}/force-styles
+    COMMAND ${LAMMPS_BINARY_DIR}/${driver} ${yaml} -d ${GC_TEST_INPUTS}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "${GC_TEST_ENVIRONMENT}")
 endforeach()
