@@ -286,6 +286,8 @@ void PairGranularRognon::init_style()
     error->all(FLERR, "Pair style granular/rognon requires atom_style sphere");
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "Pair style granular/rognon requires comm_modify vel yes");
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "Pair style granular/rognon does not support run_style respa");
   for (int m = 1; m < 4; m++) {
     const double factor = force->special_lj[m];
     if ((factor != 0.0) && (factor != 1.0))
