@@ -50,6 +50,10 @@ add_lammps_test(test_pair_granular_rognon)
 register_lammps_test(test_pair_granular_rognon 1)
 register_lammps_test(test_pair_granular_rognon 2)
 register_lammps_test(test_pair_granular_rognon 4)
+add_lammps_test(test_fix_friction)
+register_lammps_test(test_fix_friction 1)
+register_lammps_test(test_fix_friction 2)
+register_lammps_test(test_fix_friction 4)
 
 # LAMMPS' YAML harness, inputs in force-styles/
 file(GLOB GC_YAML_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/force-styles/*.yaml)

@@ -12,8 +12,12 @@
 #include "lammps.h"
 #include "library.h"
 
+#include "fmt/format.h"
+
 #include <mpi.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -67,6 +71,38 @@ class Lammps {
  private:
   std::unique_ptr<LAMMPS_NS::LAMMPS> lmp;
 };
+
+// random bidisperse grains (d = 1.0 and 1.4, m_small = 1) with overlaps,
+// gaps, velocities and spins in a periodic 7^3 box: inputs/in.make_packing
+inline std::string packing(const std::string &newton = "on")
+{
+  return "units lj\n"
+         "atom_style sphere\n"
+         "atom_modify map array\n"
+         "comm_modify vel yes\n"
+         "newton " +
+      newton + "\nread_data " GC_TEST_INPUTS "/data.granular\ntimestep 0.001\n";
+}
+
+// two grains of diameter d1 (type 1), d2 (type 2), density 6/pi, on the x
+// axis with centres r apart, in a big non-periodic box, not integrated
+inline std::string two_grains(double d1, double d2, double r)
+{
+  return fmt::format("units lj\n"
+                     "atom_style sphere\n"
+                     "atom_modify map array\n"
+                     "boundary f f f\n"
+                     "comm_modify vel yes\n"
+                     "region box block -10 10 -10 10 -10 10\n"
+                     "create_box 2 box\n"
+                     "create_atoms 1 single 0 0 0\n"
+                     "create_atoms 2 single {} 0 0\n"
+                     "set type 1 diameter {}\n"
+                     "set type 2 diameter {}\n"
+                     "set group all density 1.909859317102744\n"
+                     "timestep 0.001\n",
+                     r, d1, d2);
+}
 
 // largest |a - b| relative to the largest |a|
 inline double max_relative_difference(const std::vector<double> &a, const std::vector<double> &b)

@@ -21,43 +21,8 @@
 using GcTest::Lammps;
 using GcTest::max_relative_difference;
 
-namespace {
-
-const double PI = 3.14159265358979323846;
-
-// random bidisperse grains (d = 1.0 and 1.4, m_small = 1) with overlaps,
-// gaps, velocities and spins in a periodic 7^3 box: inputs/in.make_packing
-std::string packing(const std::string &newton = "on")
-{
-  return "units lj\n"
-         "atom_style sphere\n"
-         "atom_modify map array\n"
-         "comm_modify vel yes\n"
-         "newton " +
-      newton + "\nread_data " GC_TEST_INPUTS "/data.granular\ntimestep 0.001\n";
-}
-
-// two grains of diameter d1, d2 (density 6/pi) on the x axis, centres r apart,
-// in a big non-periodic box, with no time integration
-std::string two_grains(double d1, double d2, double r)
-{
-  return fmt::format("units lj\n"
-                     "atom_style sphere\n"
-                     "atom_modify map array\n"
-                     "boundary f f f\n"
-                     "comm_modify vel yes\n"
-                     "region box block -10 10 -10 10 -10 10\n"
-                     "create_box 2 box\n"
-                     "create_atoms 1 single 0 0 0\n"
-                     "create_atoms 2 single {} 0 0\n"
-                     "set type 1 diameter {}\n"
-                     "set type 2 diameter {}\n"
-                     "set group all density 1.909859317102744\n"
-                     "timestep 0.001\n",
-                     r, d1, d2);
-}
-
-}    // namespace
+using GcTest::packing;
+using GcTest::two_grains;
 
 /* ----------------------------------------------------------------------
    stock pair granular is the oracle at F_c = 0
@@ -469,7 +434,7 @@ TEST(BadInput, SetupErrors)
     lmp.commands(packing());
     lmp.commands("pair_style granular/rognon\npair_coeff * * kn 1000 damp 10 tangential 1 1 1\n"
                  "run 0 post no\npair_coeff * * kn 1000 damp 10");
-    EXPECT_NE(lmp.error_of("run 0").find("history changed size"), std::string::npos);
+    EXPECT_NE(lmp.error_of("run 0").find("before the first run"), std::string::npos);
   }
 }
 

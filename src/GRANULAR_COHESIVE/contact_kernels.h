@@ -90,6 +90,8 @@ namespace GranularCohesive {
      Spring-dashpot-slider in the tangent plane (Luding 2008): used for
      sliding friction (spring = tangential displacement, rate = v_tr) and for
      rolling resistance (spring = rolling displacement, rate = v_roll).
+     A pure dashpot above the limit (zero spring, the first step of a
+     contact) carries no force, as in LAMMPS pair granular.
 
      spring : history vector, updated in place
      n      : contact normal
@@ -145,6 +147,29 @@ namespace GranularCohesive {
       spring[1] = -(force[1] - damping[1]) * kinv;
       spring[2] = -(force[2] - damping[2]) * kinv;
     }
+    return true;
+  }
+
+  /* ----------------------------------------------------------------------
+     The same slider about one axis (twisting resistance, Marshall 2009):
+     moment = -k angle - g rate, |moment| <= mcrit.  A slipping contact
+     resists the twisting rate, moment = -mcrit sgn(rate) (Marshall eq. 34, as
+     in LAMMPS pair granular); at zero rate it keeps the sign of the trial
+     moment.  The angle is reset to carry the elastic part of the moment.
+  ------------------------------------------------------------------------- */
+
+  inline bool angular_spring_dashpot_slider(double &angle, double rate, double k, double g,
+                                            double mcrit, double dt, bool update, double &moment)
+  {
+    if (update) angle += rate * dt;
+    const double damping = -g * rate;
+    moment = -k * angle + damping;
+    if (std::fabs(moment) <= mcrit) return false;
+    if (rate != 0.0)
+      moment = (rate > 0.0) ? -mcrit : mcrit;
+    else
+      moment = (moment > 0.0) ? mcrit : -mcrit;
+    if (update) angle = (k > 0.0) ? -(moment - damping) / k : 0.0;
     return true;
   }
 

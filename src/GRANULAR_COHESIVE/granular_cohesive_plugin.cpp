@@ -6,6 +6,8 @@
 #include "lammpsplugin.h"
 #include "version.h"
 
+#include "fix_friction_rolling.h"
+#include "fix_friction_twisting.h"
 #include "pair_granular_rognon.h"
 
 using namespace LAMMPS_NS;
@@ -35,6 +37,10 @@ struct StyleEntry {
 const StyleEntry package_styles[] = {
     {"pair", "granular/rognon", "Hertz contacts with Rognon cohesion and sliding friction",
      &create_plain<PairGranularRognon>, nullptr},
+    {"fix", "friction/rolling", "Rolling resistance on the contacts of pair granular/rognon",
+     nullptr, &create_with_args<FixFrictionRolling>},
+    {"fix", "friction/twisting", "Twisting resistance on the contacts of pair granular/rognon",
+     nullptr, &create_with_args<FixFrictionTwisting>},
 };
 
 }    // namespace

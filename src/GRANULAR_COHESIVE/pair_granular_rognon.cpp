@@ -16,6 +16,8 @@
 #include "error.h"
 #include "fix.h"
 #include "fix_dummy.h"
+#include "fix_friction_rolling.h"
+#include "fix_friction_twisting.h"
 #include "fix_neigh_history.h"
 #include "force.h"
 #include "math_const.h"
@@ -25,10 +27,12 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace LAMMPS_NS;
@@ -66,7 +70,8 @@ static constexpr double BIG = std::numeric_limits<double>::max();
 /* ---------------------------------------------------------------------- */
 
 PairGranularRognon::PairGranularRognon(LAMMPS *lmp) :
-    Pair(lmp), param(nullptr), fix_dummy(nullptr), fix_history(nullptr), maxrad(nullptr)
+    Pair(lmp), param(nullptr), fix_rolling(nullptr), fix_twisting(nullptr), fix_dummy(nullptr),
+    fix_history(nullptr), maxrad(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(cite_granular_cohesive);
 
@@ -85,8 +90,11 @@ PairGranularRognon::PairGranularRognon(LAMMPS *lmp) :
   dt = update->dt;
   freeze_group_bit = 0;
   any_cohesion = any_range = any_tangential = 0;
+  history_terms = 0;
+  restart_history_terms = -1;
   use_history = 0;
   size_history = 0;
+  offset_rolling = offset_twisting = 0;
   beyond_contact = 0;
   nondefault_history_transfer = 0;
 
@@ -297,16 +305,7 @@ void PairGranularRognon::init_style()
   update_pair_flags();
   dt = update->dt;
 
-  // contact history: one record per contact, the sliding spring first
-
-  const int nhistory = any_tangential ? 3 : 0;
-  if (fix_history && (nhistory != size_history))
-    error->all(FLERR,
-               "Pair granular/rognon contact history changed size from {} to {} values between "
-               "runs: define all tangential terms before the first run",
-               size_history, nhistory);
-  use_history = (nhistory > 0) ? 1 : 0;
-  size_history = nhistory;
+  setup_history();
 
   // a cohesion range reaches beyond contact: type-based cutoffs (init_one),
   // and the history fix must keep the record of every listed pair
@@ -316,13 +315,6 @@ void PairGranularRognon::init_style()
   if (use_history) request |= NeighConst::REQ_HISTORY;
   neighbor->add_request(this, request);
   beyond_contact = any_range;
-
-  if (use_history && !fix_history) {
-    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
-        ID_DUMMY, fmt::format("{} all NEIGH_HISTORY {}", ID_HISTORY, size_history), 1));
-    fix_history->pair = this;
-    fix_dummy = nullptr;
-  }
 
   // fix freeze: a frozen grain acts as infinitely heavy
 
@@ -337,6 +329,81 @@ void PairGranularRognon::init_style()
   for (int i = 0; i < atom->nlocal; i++)
     onerad[atom->type[i]] = MAX(onerad[atom->type[i]], atom->radius[i]);
   MPI_Allreduce(onerad.data(), maxrad, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+}
+
+/* ----------------------------------------------------------------------
+   the friction terms of the scene and the layout of the contact record
+------------------------------------------------------------------------- */
+
+static std::string history_description(int terms, int sliding, int rolling, int twisting)
+{
+  std::vector<std::string> names;
+  if (terms & sliding) names.emplace_back("sliding (pair_coeff tangential)");
+  if (terms & rolling) names.emplace_back("rolling (fix friction/rolling)");
+  if (terms & twisting) names.emplace_back("twisting (fix friction/twisting)");
+  return names.empty() ? std::string("no friction terms") : utils::join_words(names, " + ");
+}
+
+void PairGranularRognon::setup_history()
+{
+  auto rolling = modify->get_fix_by_style("^friction/rolling$");
+  auto twisting = modify->get_fix_by_style("^friction/twisting$");
+  fix_rolling = rolling.empty() ? nullptr : dynamic_cast<FixFrictionRolling *>(rolling.front());
+  fix_twisting =
+      twisting.empty() ? nullptr : dynamic_cast<FixFrictionTwisting *>(twisting.front());
+  if (fix_twisting && fix_twisting->marshall && !any_tangential)
+    error->all(FLERR,
+               "Fix friction/twisting marshall takes its coefficients from the tangential terms "
+               "of pair granular/rognon: give tangential coefficients or use twisting sds");
+
+  int terms = 0;
+  if (any_tangential) terms |= HISTORY_SLIDING;
+  if (fix_rolling) terms |= HISTORY_ROLLING;
+  if (fix_twisting) terms |= HISTORY_TWISTING;
+
+  auto describe = [&](int bits) {
+    return history_description(bits, HISTORY_SLIDING, HISTORY_ROLLING, HISTORY_TWISTING);
+  };
+  if ((restart_history_terms > 0) && (restart_history_terms != terms))
+    error->all(FLERR,
+               "The restart file holds contact history of pair granular/rognon for {}, the input "
+               "defines {}: define the same friction terms before the first run after "
+               "read_restart",
+               describe(restart_history_terms), describe(terms));
+  restart_history_terms = -1;
+  if (fix_history && (terms != history_terms))
+    error->all(FLERR,
+               "The contact history of pair granular/rognon was set up for {}, the input now "
+               "defines {}: define all friction terms before the first run and keep them",
+               describe(history_terms), describe(terms));
+
+  history_terms = terms;
+  offset_rolling = (terms & HISTORY_SLIDING) ? 3 : 0;
+  offset_twisting = offset_rolling + ((terms & HISTORY_ROLLING) ? 3 : 0);
+  size_history = offset_twisting + ((terms & HISTORY_TWISTING) ? 1 : 0);
+  use_history = (size_history > 0) ? 1 : 0;
+
+  // rolling and twisting springs are the same seen from either grain
+  nondefault_history_transfer = (terms & (HISTORY_ROLLING | HISTORY_TWISTING)) ? 1 : 0;
+
+  if (use_history && !fix_history) {
+    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
+        ID_DUMMY, fmt::format("{} all NEIGH_HISTORY {}", ID_HISTORY, size_history), 1));
+    fix_history->pair = this;
+    fix_dummy = nullptr;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the record of contact J-I from that of I-J: the sliding spring changes
+   sign with the normal, rolling and twisting springs do not (their rates
+   R_eff (w_i - w_j) x n and (w_i - w_j) . n are unchanged by the swap)
+------------------------------------------------------------------------- */
+
+void PairGranularRognon::transfer_history(double *source, double *target, int, int)
+{
+  for (int k = 0; k < offset_rolling; k++) target[k] = -source[k];
+  for (int k = offset_rolling; k < size_history; k++) target[k] = source[k];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -449,21 +516,24 @@ void PairGranularRognon::compute(int eflag, int vflag)
                    atom->radius[i], atom->tag[i], maxrad[atom->type[i]], atom->type[i]);
   }
 
-  using Kernel = void (PairGranularRognon::*)();
-  static constexpr Kernel kernels[2][2][2] = {
-      {{&PairGranularRognon::eval<0, 0, 0>, &PairGranularRognon::eval<0, 0, 1>},
-       {&PairGranularRognon::eval<0, 1, 0>, &PairGranularRognon::eval<0, 1, 1>}},
-      {{&PairGranularRognon::eval<1, 0, 0>, &PairGranularRognon::eval<1, 0, 1>},
-       {&PairGranularRognon::eval<1, 1, 0>, &PairGranularRognon::eval<1, 1, 1>}}};
-  (this->*kernels[any_cohesion][any_tangential][evflag ? 1 : 0])();
+  if (fix_rolling) fix_rolling->reset_tally();
+  if (fix_twisting) fix_twisting->reset_tally();
+
+  static constexpr auto kernels = make_kernels(std::make_index_sequence<32>());
+  const int index = (any_cohesion << 4) | (any_tangential << 3) | ((fix_rolling ? 1 : 0) << 2) |
+      ((fix_twisting ? 1 : 0) << 1) | (evflag ? 1 : 0);
+  (this->*kernels[index])();
 }
 
 /* ----------------------------------------------------------------------
    the contact loop, specialised on the terms present
 ------------------------------------------------------------------------- */
 
-template <int COHESION, int SLIDING, int EVFLAG> void PairGranularRognon::eval()
+template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG>
+void PairGranularRognon::eval()
 {
+  constexpr bool HISTORY = SLIDING || ROLLING || TWISTING;
+
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
@@ -481,8 +551,15 @@ template <int COHESION, int SLIDING, int EVFLAG> void PairGranularRognon::eval()
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
-  int **firsttouch = SLIDING ? fix_history->firstflag : nullptr;
-  double **firsthistory = SLIDING ? fix_history->firstvalue : nullptr;
+  int **firsttouch = HISTORY ? fix_history->firstflag : nullptr;
+  double **firsthistory = HISTORY ? fix_history->firstvalue : nullptr;
+
+  // rolling and twisting parameters are global
+  const double k_roll = ROLLING ? fix_rolling->k_roll : 0.0;
+  const double gamma_roll = ROLLING ? fix_rolling->gamma_roll : 0.0;
+  const double mu_roll = ROLLING ? fix_rolling->mu_roll : 0.0;
+  const bool twist_marshall = TWISTING ? fix_twisting->marshall : false;
+  double nroll = 0.0, nroll_limit = 0.0, ntwist = 0.0, ntwist_limit = 0.0;
 
   double evdwl = 0.0;
 
@@ -493,8 +570,8 @@ template <int COHESION, int SLIDING, int EVFLAG> void PairGranularRognon::eval()
     const Param *parami = param[type[i]];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    int *touch = SLIDING ? firsttouch[i] : nullptr;
-    double *allhistory = SLIDING ? firsthistory[i] : nullptr;
+    int *touch = HISTORY ? firsttouch[i] : nullptr;
+    double *allhistory = HISTORY ? firsthistory[i] : nullptr;
 
     for (int jj = 0; jj < jnum; jj++) {
       int j = jlist[jj];
@@ -511,7 +588,7 @@ template <int COHESION, int SLIDING, int EVFLAG> void PairGranularRognon::eval()
 
       if (rsq >= radsum * radsum) {
         // not touching: friction springs are gone, cohesion may reach across the gap
-        if (SLIDING && touch[jj]) {
+        if (HISTORY && touch[jj]) {
           touch[jj] = 0;
           double *history = &allhistory[size_history * jj];
           for (int k = 0; k < size_history; k++) history[k] = 0.0;
@@ -549,7 +626,6 @@ template <int COHESION, int SLIDING, int EVFLAG> void PairGranularRognon::eval()
       const double delta = radsum - r;
       const double reff = radi * radj / radsum;
       const double a = sqrt(reff * delta);
-
       const double meff = effective_mass(i, j);
 
       const double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
@@ -560,31 +636,76 @@ template <int COHESION, int SLIDING, int EVFLAG> void PairGranularRognon::eval()
 
       double fx = fntot * n[0], fy = fntot * n[1], fz = fntot * n[2];
 
-      if (SLIDING && p.tangential) {
+      if (HISTORY) {
         touch[jj] = 1;
         double *history = &allhistory[size_history * jj];
-        double vtr[3];
-        contact_sliding_velocity(vr, vnn, n, radi, omega[i], radj, omega[j], vtr);
         const double fn0 = fabs(fntot + p.fn0_shift);
-        double fs[3];
-        spring_dashpot_slider(history + HISTORY_SLIDING, n, vtr, p.kt, p.x_gt * eta_n,
-                              p.mu_s * fn0, dt, history_update, fs);
-        fx += fs[0];
-        fy += fs[1];
-        fz += fs[2];
+        // torques: same on both grains (sliding), opposite (rolling, twisting)
+        double ti[3] = {0.0, 0.0, 0.0}, tj[3] = {0.0, 0.0, 0.0};
 
-        // torque arm: distance from each centre to the contact plane
-        double nxf[3];
-        cross3(n, fs, nxf);
-        const double armi = radi - 0.5 * delta, armj = radj - 0.5 * delta;
-        torque[i][0] -= armi * nxf[0];
-        torque[i][1] -= armi * nxf[1];
-        torque[i][2] -= armi * nxf[2];
-        if (newton_pair || (j < nlocal)) {
-          torque[j][0] -= armj * nxf[0];
-          torque[j][1] -= armj * nxf[1];
-          torque[j][2] -= armj * nxf[2];
+        if (SLIDING && p.tangential) {
+          double vtr[3], fs[3], nxf[3];
+          contact_sliding_velocity(vr, vnn, n, radi, omega[i], radj, omega[j], vtr);
+          spring_dashpot_slider(history, n, vtr, p.kt, p.x_gt * eta_n, p.mu_s * fn0, dt,
+                                history_update, fs);
+          fx += fs[0];
+          fy += fs[1];
+          fz += fs[2];
+          // torque arm: distance from each centre to the contact plane
+          cross3(n, fs, nxf);
+          const double armi = radi - 0.5 * delta, armj = radj - 0.5 * delta;
+          for (int d = 0; d < 3; d++) {
+            ti[d] -= armi * nxf[d];
+            tj[d] -= armj * nxf[d];
+          }
         }
+
+        const double wrel[3] = {omega[i][0] - omega[j][0], omega[i][1] - omega[j][1],
+                                omega[i][2] - omega[j][2]};
+        const double weight = (newton_pair || (j < nlocal)) ? 1.0 : 0.5;
+
+        if (ROLLING) {
+          double vroll[3], fr[3], nxf[3];
+          cross3(wrel, n, vroll);
+          for (int d = 0; d < 3; d++) vroll[d] *= reff;
+          const bool limit = spring_dashpot_slider(history + offset_rolling, n, vroll, k_roll,
+                                                   gamma_roll, mu_roll * fn0, dt,
+                                                   history_update, fr);
+          cross3(n, fr, nxf);
+          for (int d = 0; d < 3; d++) {
+            ti[d] += reff * nxf[d];
+            tj[d] -= reff * nxf[d];
+          }
+          nroll += weight;
+          if (limit) nroll_limit += weight;
+        }
+
+        if (TWISTING) {
+          double k_tw, g_tw, m_crit;
+          if (twist_marshall) {
+            k_tw = 0.5 * p.kt * a * a;
+            g_tw = 0.5 * p.x_gt * eta_n * a * a;
+            m_crit = (2.0 / 3.0) * a * p.mu_s * fn0;
+          } else {
+            k_tw = fix_twisting->k_twist;
+            g_tw = fix_twisting->gamma_twist;
+            m_crit = fix_twisting->mu_twist * fn0;
+          }
+          double moment;
+          const bool limit =
+              angular_spring_dashpot_slider(history[offset_twisting], dot3(wrel, n), k_tw, g_tw,
+                                            m_crit, dt, history_update, moment);
+          for (int d = 0; d < 3; d++) {
+            ti[d] += moment * n[d];
+            tj[d] -= moment * n[d];
+          }
+          ntwist += weight;
+          if (limit) ntwist_limit += weight;
+        }
+
+        for (int d = 0; d < 3; d++) torque[i][d] += ti[d];
+        if (newton_pair || (j < nlocal))
+          for (int d = 0; d < 3; d++) torque[j][d] += tj[d];
       }
 
       f[i][0] += fx;
@@ -604,6 +725,15 @@ template <int COHESION, int SLIDING, int EVFLAG> void PairGranularRognon::eval()
       }
     }
   }
+
+  if (ROLLING) {
+    fix_rolling->ncontact_local = nroll;
+    fix_rolling->nlimit_local = nroll_limit;
+  }
+  if (TWISTING) {
+    fix_twisting->ncontact_local = ntwist;
+    fix_twisting->nlimit_local = ntwist_limit;
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -613,19 +743,19 @@ template <int COHESION, int SLIDING, int EVFLAG> void PairGranularRognon::eval()
 void PairGranularRognon::write_restart_settings(FILE *fp)
 {
   fwrite(&fncrit_mode, sizeof(int), 1, fp);
-  fwrite(&size_history, sizeof(int), 1, fp);
+  fwrite(&history_terms, sizeof(int), 1, fp);
 }
 
 void PairGranularRognon::read_restart_settings(FILE *fp)
 {
   if (comm->me == 0) {
     utils::sfread(FLERR, &fncrit_mode, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &size_history, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &restart_history_terms, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&fncrit_mode, 1, MPI_INT, 0, world);
-  MPI_Bcast(&size_history, 1, MPI_INT, 0, world);
-  // the history fix is created anew by init_style(), with the saved size
-  size_history = 0;
+  // the history fix is created anew by init_style(), which checks that the
+  // friction terms match the record layout of the restart file
+  MPI_Bcast(&restart_history_terms, 1, MPI_INT, 0, world);
 }
 
 void PairGranularRognon::write_restart(FILE *fp)
@@ -789,11 +919,11 @@ double PairGranularRognon::single(int i, int j, int itype, int jtype, double rsq
   fforce = fntot * rinv;
   svector[5] = fn0;
 
-  if (use_history && p.tangential) {
+  if ((history_terms & HISTORY_SLIDING) && p.tangential) {
     const int jj = find_neighbor_index(i, j);
     double spring[3] = {0.0, 0.0, 0.0};
     if ((jj >= 0) && fix_history->firstvalue) {
-      const double *history = &fix_history->firstvalue[i][size_history * jj + HISTORY_SLIDING];
+      const double *history = &fix_history->firstvalue[i][size_history * jj];
       spring[0] = history[0];
       spring[1] = history[1];
       spring[2] = history[2];

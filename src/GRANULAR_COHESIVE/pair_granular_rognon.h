@@ -13,6 +13,9 @@ PairStyle(granular/rognon,PairGranularRognon);
 
 #include "pair.h"
 
+#include <array>
+#include <utility>
+
 namespace LAMMPS_NS {
 
 class PairGranularRognon : public Pair {
@@ -34,6 +37,7 @@ class PairGranularRognon : public Pair {
   void reset_dt() override;
   double single(int, int, int, int, double, double, double, double &) override;
   double memory_usage() override;
+  void transfer_history(double *, double *, int, int) override;
 
   // contact law of one type pair
   struct Param {
@@ -49,8 +53,6 @@ class PairGranularRognon : public Pair {
     int tangential;     // 1 if "tangential" was given
   };
 
-  // index of the first history value of each friction term
-  static constexpr int HISTORY_SLIDING = 0;
 
  protected:
   enum { FNCRIT_SHIFTED, FNCRIT_NET };
@@ -61,9 +63,18 @@ class PairGranularRognon : public Pair {
   int freeze_group_bit;
   int any_cohesion, any_range, any_tangential;
 
-  // history
+  // friction terms held by fixes, evaluated here
+  class FixFrictionRolling *fix_rolling;
+  class FixFrictionTwisting *fix_twisting;
+
+  // contact history: one record per contact, the springs of the terms
+  // present, in the order sliding (3 values), rolling (3), twisting (1)
+  enum { HISTORY_SLIDING = 1, HISTORY_ROLLING = 2, HISTORY_TWISTING = 4 };
+  int history_terms;            // HISTORY_* bits of the current record
+  int restart_history_terms;    // record layout found in a restart file, -1 if none
   int use_history;
   int size_history;    // values per contact record
+  int offset_rolling, offset_twisting;
   class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;
 
@@ -76,7 +87,17 @@ class PairGranularRognon : public Pair {
   void mix_param(int, int);
   void update_pair_flags();
   void check_timestep();
-  template <int COHESION, int SLIDING, int EVFLAG> void eval();
+  void setup_history();
+  template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG> void eval();
+
+  // table of the specialised contact loops, indexed by the bits of the flags
+  using Kernel = void (PairGranularRognon::*)();
+  template <std::size_t... I>
+  static constexpr std::array<Kernel, sizeof...(I)> make_kernels(std::index_sequence<I...>)
+  {
+    return {{&PairGranularRognon::eval<int((I >> 4) & 1), int((I >> 3) & 1), int((I >> 2) & 1),
+                                       int((I >> 1) & 1), int(I & 1)>...}};
+  }
   int find_neighbor_index(int, int);
   double effective_mass(int, int) const;
 };

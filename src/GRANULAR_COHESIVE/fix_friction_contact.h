@@ -1,0 +1,39 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   GRANULAR_COHESIVE package for LAMMPS
+
+   Common base of the friction fixes (friction/rolling, friction/twisting):
+   they hold the parameters of a resistance term that pair granular/rognon
+   evaluates inside its own contact loop, and report how many contacts carry
+   the term and how many of those sit at its Coulomb limit.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_FIX_FRICTION_CONTACT_H
+#define LMP_FIX_FRICTION_CONTACT_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixFrictionContact : public Fix {
+ public:
+  FixFrictionContact(class LAMMPS *, int, char **);
+  int setmask() override { return 0; }
+  void init() override;
+  double compute_vector(int) override;
+
+  // tallied by the pair style for the contacts of this rank in each force call
+  void reset_tally()
+  {
+    ncontact_local = 0.0;
+    nlimit_local = 0.0;
+  }
+  double ncontact_local, nlimit_local;
+
+ protected:
+  // the value at ARG for parameter NAME: a finite number >= 0
+  double parse_nonnegative(const char *arg, const char *name);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

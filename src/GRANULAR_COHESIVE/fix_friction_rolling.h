@@ -1,0 +1,28 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   GRANULAR_COHESIVE package for LAMMPS
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(friction/rolling,FixFrictionRolling);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_FRICTION_ROLLING_H
+#define LMP_FIX_FRICTION_ROLLING_H
+
+#include "fix_friction_contact.h"
+
+namespace LAMMPS_NS {
+
+class FixFrictionRolling : public FixFrictionContact {
+ public:
+  FixFrictionRolling(class LAMMPS *, int, char **);
+
+  double k_roll, gamma_roll, mu_roll;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
