@@ -55,11 +55,19 @@ register_lammps_test(test_fix_friction 1)
 register_lammps_test(test_fix_friction 2)
 register_lammps_test(test_fix_friction 4)
 
-# LAMMPS' YAML harness, inputs in force-styles/
+# LAMMPS' YAML harness, inputs in force-styles/.  The fix-timestep driver of
+# LAMMPS trees before 2026 hard-wires its molecular test system: our fix
+# tests need one that reads the force field from the YAML's input_coeffs file.
+file(READ ${LAMMPS_SOURCE_DIR}/../unittest/force-styles/test_fix_timestep.cpp GC_FIX_DRIVER)
+string(FIND "${GC_FIX_DRIVER}" "input_coeffs" GC_FIX_DRIVER_COEFFS)
 file(GLOB GC_YAML_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/force-styles/*.yaml)
 foreach(yaml ${GC_YAML_TESTS})
   get_filename_component(base ${yaml} NAME_WE)
   if(base MATCHES "^fix-timestep-")
+    if(GC_FIX_DRIVER_COEFFS EQUAL -1)
+      message(STATUS "Skipping ${base}: this LAMMPS test_fix_timestep has no input_coeffs")
+      continue()
+    endif()
     set(driver test_fix_timestep)
     string(REGEX REPLACE "^fix-timestep-" "FixTimestep:" test_name ${base})
   else()

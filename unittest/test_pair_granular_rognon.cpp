@@ -559,20 +559,25 @@ static double energy_drift(const std::string &coeff, double dt, int nsteps)
   return worst / std::fabs(e0);
 }
 
-// 1e4 and 2e4 steps: the same simulated time with dt and dt / 2
-class Conservative : public ::testing::TestWithParam<const char *> {};
+// 1e4 and 2e4 steps: the same simulated time with dt and dt / 2.  Hertz alone
+// is smooth (order 2 and more); the cohesive force has kinks at contact and at
+// the range, where each crossing adds an error, so its order is lower.
+class Conservative : public ::testing::TestWithParam<std::pair<const char *, double>> {};
 
 TEST_P(Conservative, EnergyDriftIsBoundedAndShrinksWithTheTimeStep)
 {
-  const double drift1 = energy_drift(GetParam(), 0.002, 10000);
-  const double drift2 = energy_drift(GetParam(), 0.001, 20000);
+  const auto [coeff, min_order] = GetParam();
+  const double drift1 = energy_drift(coeff, 0.002, 10000);
+  const double drift2 = energy_drift(coeff, 0.001, 20000);
   const double order = log(drift1 / drift2) / log(2.0);
   if (GcTest::comm_rank() == 0)
     fmt::print("NVE drift ({}): dt 0.002 -> {:.3e}, dt 0.001 -> {:.3e}, observed order {:.2f}\n",
-               GetParam(), drift1, drift2, order);
-  EXPECT_LT(drift1, 1e-3);
-  EXPECT_GT(order, 1.3);
+               coeff, drift1, drift2, order);
+  EXPECT_LT(drift1, 1e-4);
+  EXPECT_GT(order, min_order);
 }
 
 INSTANTIATE_TEST_SUITE_P(Model, Conservative,
-                         ::testing::Values("kn 1000 damp 0", "kn 1000 damp 0 cohesion 0.05 0.05"));
+                         ::testing::Values(std::make_pair("kn 1000 damp 0", 2.0),
+                                           std::make_pair("kn 1000 damp 0 cohesion 0.05 0.05",
+                                                          1.0)));

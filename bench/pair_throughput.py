@@ -1,0 +1,119 @@
+#!/usr/bin/python3
+"""Throughput of pair granular/rognon against stock LAMMPS styles.
+
+All variants run side by side in one LAMMPS input on the same packing (a data
+file from in.prepare_packing), each from the same state: read_data, small
+random velocities and spins, 100 warm-up steps, then the timed steps.  The
+table gives the loop rate, the Pair time per step (slowest rank) and the ratio
+of Pair times against the matching stock style.
+
+    bench/pair_throughput.py build/bench/packing.32k.data --steps 1000 --np 1
+"""
+
+import argparse
+import os
+import re
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+# label, pair and fix commands, label of the stock style to compare with
+VARIANTS = [
+    ("stock gran/hertz/history", "pair_style gran/hertz/history 1000 NULL 200 NULL 0.5 1\n"
+     "pair_coeff * *", None),
+    ("stock granular: hertz", "pair_style granular\n"
+     "pair_coeff * * hertz 1000 200 damping viscoelastic tangential linear_nohistory 0 0", None),
+    ("stock granular: + sliding", "pair_style granular\n"
+     "pair_coeff * * hertz 1000 200 damping viscoelastic tangential linear_history 285.7 0.5 0.5",
+     None),
+    ("stock granular: + rolling + twisting", "pair_style granular\n"
+     "pair_coeff * * hertz 1000 200 damping viscoelastic tangential linear_history 285.7 0.5 0.5 "
+     "rolling sds 285.7 0.5 0.5 twisting marshall", None),
+    ("stock granular: jkr + rolling + twisting", "pair_style granular\n"
+     "pair_coeff * * jkr 1000 200 0.3 0.01 damping viscoelastic tangential linear_history "
+     "285.7 0.5 0.5 rolling sds 285.7 0.5 0.5 twisting marshall", None),
+    ("rognon: hertz", "pair_style granular/rognon\npair_coeff * * kn 1000 damp 200",
+     "stock granular: hertz"),
+    ("rognon: + sliding", "pair_style granular/rognon\n"
+     "pair_coeff * * kn 1000 damp 200 tangential 285.7 0.5 0.5", "stock granular: + sliding"),
+    ("rognon: + rolling + twisting", "pair_style granular/rognon\n"
+     "pair_coeff * * kn 1000 damp 200 tangential 285.7 0.5 0.5\n"
+     "fix roll all friction/rolling 285.7 0.5 0.5\nfix twist all friction/twisting marshall",
+     "stock granular: + rolling + twisting"),
+    ("rognon: + cohesion + rolling + twisting", "pair_style granular/rognon\n"
+     "pair_coeff * * kn 1000 damp 200 cohesion 0.01 0.01 tangential 285.7 0.5 0.5\n"
+     "fix roll all friction/rolling 285.7 0.5 0.5\nfix twist all friction/twisting marshall",
+     "stock granular: jkr + rolling + twisting"),
+]
+
+
+def make_input(data, steps):
+    lines = []
+    for label, pair, _ in VARIANTS:
+        lines += [
+            "clear", f'print "VARIANT {label}"', "units lj", "atom_style sphere",
+            "atom_modify map array", "comm_modify vel yes", f"read_data {data}", pair,
+            "velocity all create 1e-4 8271 loop geom",
+            "variable wx atom 0.01*sin(17.0*x+3.0*y)", "set group all omega v_wx v_wx v_wx",
+            "fix integrate all nve/sphere", "timestep 0.005", "thermo 0", "run 100 post no",
+            f"run {steps}"
+        ]
+    return "\n".join(lines) + "\n"
+
+
+def parse(log):
+    results = {}
+    label = None
+    for line in log.splitlines():
+        if line.startswith("VARIANT "):
+            label = line[len("VARIANT "):].strip()
+            continue
+        m = re.match(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", line)
+        if m and label:
+            loop, procs, steps, atoms = float(m[1]), int(m[2]), int(m[3]), int(m[4])
+            results.setdefault(label, {}).update(loop=loop, procs=procs, steps=steps, atoms=atoms)
+        m = re.match(r"Pair\s+\|\s+(\S+)\s+\|\s+(\S+)\s+\|\s+(\S+)", line)
+        if m and label and "steps" in results.get(label, {}) and results[label]["steps"] > 100:
+            results[label]["pair_min"] = float(m[1])
+            results[label]["pair_max"] = float(m[3])
+    return results
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("data")
+    parser.add_argument("--steps", type=int, default=1000)
+    parser.add_argument("--np", type=int, default=1)
+    args = parser.parse_args()
+
+    work = os.path.join(ROOT, "build", "bench")
+    os.makedirs(work, exist_ok=True)
+    infile = os.path.join(work, "in.pair_throughput")
+    with open(infile, "w") as f:
+        f.write(make_input(os.path.abspath(args.data), args.steps))
+    cmd = [os.path.join(ROOT, "bin", "lmp"), "-in", infile, "-log",
+           os.path.join(work, f"log.pair_throughput.np{args.np}"), "-screen", "none"]
+    if args.np > 1:
+        cmd = ["mpirun", "-np", str(args.np), "--oversubscribe"] + cmd
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    subprocess.run(cmd, check=True, env=env)
+    with open(os.path.join(work, f"log.pair_throughput.np{args.np}")) as f:
+        results = parse(f.read())
+
+    print(f"# {args.steps} steps, {args.np} rank(s), data {os.path.basename(args.data)}")
+    print(f"{'variant':42s} {'Matom-step/s':>12s} {'Pair us/step':>12s} {'Pair ratio':>10s}")
+    for label, _, reference in VARIANTS:
+        r = results[label]
+        rate = r["atoms"] * r["steps"] / r["loop"] / 1e6
+        pair = r["pair_max"] / r["steps"] * 1e6
+        ratio = ""
+        if reference:
+            ref = results[reference]
+            ratio = f"{ref['pair_max'] / r['pair_max']:.2f}x"
+        print(f"{label:42s} {rate:12.2f} {pair:12.1f} {ratio:>10s}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
