@@ -30,8 +30,8 @@ class Lammps {
  public:
   explicit Lammps(MPI_Comm comm = MPI_COMM_WORLD)
   {
-    LAMMPS_NS::LAMMPS::argv args = {"gc_test", "-log", "none", "-echo", "none", "-screen", "none",
-                                    "-nocite"};
+    LAMMPS_NS::LAMMPS::argv args = {"gc_test", "-log",    "none", "-echo",
+                                    "none",    "-screen", "none", "-nocite"};
     lmp = std::make_unique<LAMMPS_NS::LAMMPS>(args, comm);
   }
 
@@ -102,6 +102,18 @@ inline std::string two_grains(double d1, double d2, double r)
                      "set group all density 1.909859317102744\n"
                      "timestep 0.001\n",
                      r, d1, d2);
+}
+
+// positions, forces and torques after running the commands on COMM
+struct State {
+  std::vector<double> x, f, torque;
+};
+
+inline State run_state(MPI_Comm comm, const std::string &commands)
+{
+  Lammps lmp(comm);
+  lmp.commands(commands);
+  return {lmp.gather("x"), lmp.gather("f"), lmp.gather("torque")};
 }
 
 // largest |a - b| relative to the largest |a|

@@ -5,8 +5,8 @@
 
 #include "lammps_test_util.h"
 
-#include "modify.h"
 #include "fix.h"
+#include "modify.h"
 #include "neighbor.h"
 
 #include <gtest/gtest.h>
@@ -87,8 +87,8 @@ TEST_P(FrictionOracle, MatchesPairGranularWithRollingAndTwisting)
 {
   const auto [stock_twist, our_twist] = GetParam();
   auto stock = run_closed(std::string(STOCK_SLIDING) + "twisting " + stock_twist);
-  auto ours = run_closed(std::string(OURS_SLIDING) + "fix twist all friction/twisting " +
-                         our_twist);
+  auto ours =
+      run_closed(std::string(OURS_SLIDING) + "fix twist all friction/twisting " + our_twist);
   EXPECT_GE(ours.rebuilds, 5);
   const double df0 = max_relative_difference(stock.f0, ours.f0);
   const double dt0 = max_relative_difference(stock.t0, ours.t0);
@@ -145,8 +145,8 @@ INSTANTIATE_TEST_SUITE_P(Newton, Rebuilds, ::testing::Values("on", "off"));
 // rolling: v_roll = R_eff (w_1 - w_2) x n; torque -R_eff min((k_r n dt + g_r) R_eff w, mu_r F_n0)
 TEST(RollingContact, TorqueFollowsTheSpringThenSaturates)
 {
-  const double kn = 1000.0, fc = 0.05, kr = 285.7, gr = 0.5, mur = 0.5, delta = 0.01,
-               reff = 0.25, w = 0.4, dt = 0.001;
+  const double kn = 1000.0, fc = 0.05, kr = 285.7, gr = 0.5, mur = 0.5, delta = 0.01, reff = 0.25,
+               w = 0.4, dt = 0.001;
   Lammps lmp;
   lmp.commands(two_grains(1.0, 1.0, 1.0 - delta));
   lmp.commands(fmt::format("pair_style granular/rognon\n"
@@ -299,45 +299,27 @@ TEST(FrictionOutput, CountsTheTouchingContacts)
 
 TEST(FrictionParallel, AllRanksAgreeWithOneRank)
 {
-  std::vector<double> xs, ts;
-  {
-    Lammps serial(MPI_COMM_SELF);
-    serial.commands(packing());
-    serial.commands(FULL_MODEL);
-    serial.commands("run 1000 post no");
-    xs = serial.gather("x");
-    ts = serial.gather("torque");
-  }
-  Lammps lmp;
-  lmp.commands(packing());
-  lmp.commands(FULL_MODEL);
-  lmp.commands("run 1000 post no");
-  EXPECT_LE(max_relative_difference(xs, lmp.gather("x")), 1e-12);
-  EXPECT_LE(max_relative_difference(ts, lmp.gather("torque")), 1e-9);
+  const std::string input = packing() + FULL_MODEL + "run 1000 post no";
+  const auto serial = GcTest::run_state(MPI_COMM_SELF, input);
+  const auto all = GcTest::run_state(MPI_COMM_WORLD, input);
+  EXPECT_LE(max_relative_difference(serial.x, all.x), 1e-12);
+  EXPECT_LE(max_relative_difference(serial.torque, all.torque), 1e-9);
 }
 
 TEST(FrictionRestart, ContinuationMatchesAndMissingFixesAreAnError)
 {
   const std::string file = fmt::format("friction_np{}.restart", GcTest::comm_size());
-  std::vector<double> x_ref, t_ref;
-  {
-    Lammps lmp;
-    lmp.commands(packing());
-    lmp.commands(FULL_MODEL);
-    lmp.commands("run 500 post no\nwrite_restart " + file + "\nrun 500 post no");
-    x_ref = lmp.gather("x");
-    t_ref = lmp.gather("torque");
-  }
-  {
-    Lammps lmp;
-    lmp.commands("read_restart " + file +
-                 "\ncomm_modify vel yes\n"
-                 "fix roll all friction/rolling 285.7 0.5 0.5\n"
-                 "fix twist all friction/twisting marshall\n"
-                 "fix 1 all nve/sphere\nrun 500 post no");
-    EXPECT_LE(max_relative_difference(x_ref, lmp.gather("x")), 1e-13);
-    EXPECT_LE(max_relative_difference(t_ref, lmp.gather("torque")), 1e-10);
-  }
+  const std::string fixes = "comm_modify vel yes\n"
+                            "fix roll all friction/rolling 285.7 0.5 0.5\n"
+                            "fix twist all friction/twisting marshall\n"
+                            "fix 1 all nve/sphere\n";
+  const auto uninterrupted = GcTest::run_state(
+      MPI_COMM_WORLD,
+      packing() + FULL_MODEL + "run 500 post no\nwrite_restart " + file + "\nrun 500 post no");
+  const auto continued =
+      GcTest::run_state(MPI_COMM_WORLD, "read_restart " + file + "\n" + fixes + "run 500 post no");
+  EXPECT_LE(max_relative_difference(uninterrupted.x, continued.x), 1e-13);
+  EXPECT_LE(max_relative_difference(uninterrupted.torque, continued.torque), 1e-10);
   {
     Lammps lmp;
     lmp.commands("read_restart " + file +

@@ -129,7 +129,8 @@ TEST(SingleContact, PullOffForceIsFc)
 TEST(SingleContact, ZeroLoadOverlapCarriesNoForce)
 {
   const double reff = 0.5 * 0.7 / 1.2;
-  const double delta_eq = LAMMPS_NS::GranularCohesive::rognon_equilibrium_overlap(1000.0, reff, 0.01);
+  const double delta_eq =
+      LAMMPS_NS::GranularCohesive::rognon_equilibrium_overlap(1000.0, reff, 0.01);
   Lammps lmp;
   lmp.commands(two_grains(1.0, 1.4, 1.2 - delta_eq));
   lmp.commands("pair_style granular/rognon\n"
@@ -331,44 +332,26 @@ static const char FULL_MODEL[] = "pair_style granular/rognon\n"
 
 TEST(Parallel, AllRanksAgreeWithOneRank)
 {
-  std::vector<double> xs, fs, ts;
-  {
-    Lammps serial(MPI_COMM_SELF);
-    serial.commands(packing());
-    serial.commands(FULL_MODEL);
-    serial.commands("run 1000 post no");
-    xs = serial.gather("x");
-    fs = serial.gather("f");
-    ts = serial.gather("torque");
-  }
-  Lammps lmp;
-  lmp.commands(packing());
-  lmp.commands(FULL_MODEL);
-  lmp.commands("run 1000 post no");
-  EXPECT_LE(max_relative_difference(xs, lmp.gather("x")), 1e-12);
-  EXPECT_LE(max_relative_difference(fs, lmp.gather("f")), 1e-9);
-  EXPECT_LE(max_relative_difference(ts, lmp.gather("torque")), 1e-9);
+  const std::string input = packing() + FULL_MODEL + "run 1000 post no";
+  const auto serial = GcTest::run_state(MPI_COMM_SELF, input);
+  const auto all = GcTest::run_state(MPI_COMM_WORLD, input);
+  EXPECT_LE(max_relative_difference(serial.x, all.x), 1e-12);
+  EXPECT_LE(max_relative_difference(serial.f, all.f), 1e-9);
+  EXPECT_LE(max_relative_difference(serial.torque, all.torque), 1e-9);
 }
 
 TEST(Restart, ContinuationMatchesTheUninterruptedRun)
 {
   const std::string file = fmt::format("rognon_np{}.restart", GcTest::comm_size());
-  std::vector<double> x_ref, f_ref, t_ref;
-  {
-    Lammps lmp;
-    lmp.commands(packing());
-    lmp.commands(FULL_MODEL);
-    lmp.commands("run 500 post no\nwrite_restart " + file + "\nrun 500 post no");
-    x_ref = lmp.gather("x");
-    f_ref = lmp.gather("f");
-    t_ref = lmp.gather("torque");
-  }
-  Lammps lmp;
-  lmp.commands("read_restart " + file +
-               "\ncomm_modify vel yes\nfix 1 all nve/sphere\nrun 500 post no");
-  EXPECT_LE(max_relative_difference(x_ref, lmp.gather("x")), 1e-14);
-  EXPECT_LE(max_relative_difference(f_ref, lmp.gather("f")), 1e-12);
-  EXPECT_LE(max_relative_difference(t_ref, lmp.gather("torque")), 1e-12);
+  const auto uninterrupted = GcTest::run_state(
+      MPI_COMM_WORLD,
+      packing() + FULL_MODEL + "run 500 post no\nwrite_restart " + file + "\nrun 500 post no");
+  const auto continued = GcTest::run_state(
+      MPI_COMM_WORLD,
+      "read_restart " + file + "\ncomm_modify vel yes\nfix 1 all nve/sphere\nrun 500 post no");
+  EXPECT_LE(max_relative_difference(uninterrupted.x, continued.x), 1e-14);
+  EXPECT_LE(max_relative_difference(uninterrupted.f, continued.f), 1e-12);
+  EXPECT_LE(max_relative_difference(uninterrupted.torque, continued.torque), 1e-12);
   MPI_Barrier(MPI_COMM_WORLD);
   if (GcTest::comm_rank() == 0) std::remove(file.c_str());
 }
@@ -478,7 +461,7 @@ static std::string screen_output_of(const std::string &commands, std::vector<dou
 {
   const std::string screen = fmt::format("screen_np{}.txt", GcTest::comm_size());
   {
-    LAMMPS_NS::LAMMPS::argv args = {"gc_test", "-log",   "none",         "-echo",
+    LAMMPS_NS::LAMMPS::argv args = {"gc_test", "-log",    "none",         "-echo",
                                     "none",    "-screen", screen.c_str(), "-nocite"};
     LAMMPS_NS::LAMMPS lmp(args, MPI_COMM_WORLD);
     std::istringstream lines(commands);

@@ -74,8 +74,7 @@ namespace GranularCohesive {
   // relative velocity of the surfaces at the contact point, tangent part:
   // v_tr = v_t - (R_i w_i + R_j w_j) x n, with v_t = v_r - (v_r . n) n
   inline void contact_sliding_velocity(const double *vr, double vnn, const double *n, double radi,
-                                       const double *wi, double radj, const double *wj,
-                                       double *vtr)
+                                       const double *wi, double radj, const double *wj, double *vtr)
   {
     const double wr[3] = {radi * wi[0] + radj * wj[0], radi * wi[1] + radj * wj[1],
                           radi * wi[2] + radj * wj[2]};

@@ -152,7 +152,8 @@ void PairGranularRognon::settings(int narg, char **arg)
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "fncrit") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style granular/rognon fncrit", error);
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style granular/rognon fncrit", error);
       if (strcmp(arg[iarg + 1], "shifted") == 0)
         fncrit_mode = FNCRIT_SHIFTED;
       else if (strcmp(arg[iarg + 1], "net") == 0)
@@ -299,7 +300,8 @@ void PairGranularRognon::init_style()
   for (int m = 1; m < 4; m++) {
     const double factor = force->special_lj[m];
     if ((factor != 0.0) && (factor != 1.0))
-      error->all(FLERR, "Pair style granular/rognon supports special_bonds lj factors of 0 or 1 only");
+      error->all(FLERR,
+                 "Pair style granular/rognon supports special_bonds lj factors of 0 or 1 only");
   }
 
   update_pair_flags();
@@ -349,8 +351,7 @@ void PairGranularRognon::setup_history()
   auto rolling = modify->get_fix_by_style("^friction/rolling$");
   auto twisting = modify->get_fix_by_style("^friction/twisting$");
   fix_rolling = rolling.empty() ? nullptr : dynamic_cast<FixFrictionRolling *>(rolling.front());
-  fix_twisting =
-      twisting.empty() ? nullptr : dynamic_cast<FixFrictionTwisting *>(twisting.front());
+  fix_twisting = twisting.empty() ? nullptr : dynamic_cast<FixFrictionTwisting *>(twisting.front());
   if (fix_twisting && fix_twisting->marshall && !any_tangential)
     error->all(FLERR,
                "Fix friction/twisting marshall takes its coefficients from the tangential terms "
@@ -526,6 +527,54 @@ void PairGranularRognon::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
+   force on I, its reaction on J unless J is a ghost whose owner adds it
+------------------------------------------------------------------------- */
+
+static inline void add_pair_force(double **f, int i, int j, double fx, double fy, double fz,
+                                  bool to_j)
+{
+  f[i][0] += fx;
+  f[i][1] += fy;
+  f[i][2] += fz;
+  if (to_j) {
+    f[j][0] -= fx;
+    f[j][1] -= fy;
+    f[j][2] -= fz;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   a touching pair (delta > 0): normal, overlap, contact radius, reduced
+   mass, relative velocity and the normal force F_ne + F_damp
+------------------------------------------------------------------------- */
+
+template <int COHESION>
+void PairGranularRognon::touching_contact(int i, int j, const Param &p, double delx, double dely,
+                                          double delz, double rsq, Contact &c) const
+{
+  const double r = sqrt(rsq);
+  if (r == 0.0)
+    error->one(FLERR, "Pair granular/rognon: atoms {} and {} have coincident centres", atom->tag[i],
+               atom->tag[j]);
+  const double radi = atom->radius[i], radj = atom->radius[j];
+  const double rinv = 1.0 / r;
+  c.n[0] = delx * rinv;
+  c.n[1] = dely * rinv;
+  c.n[2] = delz * rinv;
+  c.delta = radi + radj - r;
+  c.reff = radi * radj / (radi + radj);
+  c.a = sqrt(c.reff * c.delta);
+  c.meff = effective_mass(i, j);
+  const double *vi = atom->v[i], *vj = atom->v[j];
+  for (int d = 0; d < 3; d++) c.vr[d] = vi[d] - vj[d];
+  c.vnn = dot3(c.vr, c.n);
+  c.eta_n = p.eta_n0 * c.meff * c.a;
+  const double fne = COHESION ? rognon_contact_force(p.kn, c.a, c.delta, p.fc)
+                              : p.kn * c.a * c.delta;
+  c.fntot = fne - c.eta_n * c.vnn;
+}
+
+/* ----------------------------------------------------------------------
    the contact loop, specialised on the terms present
 ------------------------------------------------------------------------- */
 
@@ -535,13 +584,11 @@ void PairGranularRognon::eval()
   constexpr bool HISTORY = SLIDING || ROLLING || TWISTING;
 
   double **x = atom->x;
-  double **v = atom->v;
   double **f = atom->f;
   double **omega = atom->omega;
   double **torque = atom->torque;
   const double *radius = atom->radius;
   const int *type = atom->type;
-  const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const double *special_lj = force->special_lj;
@@ -600,14 +647,7 @@ void PairGranularRognon::eval()
             const double delta = radsum - r;
             const double fscale = rognon_gap_force(p.fc, p.range, delta) / r;
             const double fx = delx * fscale, fy = dely * fscale, fz = delz * fscale;
-            f[i][0] += fx;
-            f[i][1] += fy;
-            f[i][2] += fz;
-            if (newton_pair || (j < nlocal)) {
-              f[j][0] -= fx;
-              f[j][1] -= fy;
-              f[j][2] -= fz;
-            }
+            add_pair_force(f, i, j, fx, fy, fz, newton_pair || (j < nlocal));
             if (EVFLAG) {
               if (eflag_either) evdwl = rognon_gap_energy(p.fc, p.range, delta);
               ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
@@ -617,22 +657,11 @@ void PairGranularRognon::eval()
         continue;
       }
 
-      const double r = sqrt(rsq);
-      if (r == 0.0)
-        error->one(FLERR, "Pair granular/rognon: atoms {} and {} have coincident centres",
-                   tag[i], tag[j]);
-      const double rinv = 1.0 / r;
-      const double n[3] = {delx * rinv, dely * rinv, delz * rinv};
-      const double delta = radsum - r;
-      const double reff = radi * radj / radsum;
-      const double a = sqrt(reff * delta);
-      const double meff = effective_mass(i, j);
-
-      const double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-      const double vnn = dot3(vr, n);
-      const double eta_n = p.eta_n0 * meff * a;
-      const double fne = COHESION ? rognon_contact_force(p.kn, a, delta, p.fc) : p.kn * a * delta;
-      const double fntot = fne - eta_n * vnn;
+      Contact c;
+      touching_contact<COHESION>(i, j, p, delx, dely, delz, rsq, c);
+      const double *n = c.n, *vr = c.vr;
+      const double delta = c.delta, reff = c.reff, a = c.a, vnn = c.vnn, eta_n = c.eta_n;
+      const double fntot = c.fntot;
 
       double fx = fntot * n[0], fy = fntot * n[1], fz = fntot * n[2];
 
@@ -668,9 +697,9 @@ void PairGranularRognon::eval()
           double vroll[3], fr[3], nxf[3];
           cross3(wrel, n, vroll);
           for (int d = 0; d < 3; d++) vroll[d] *= reff;
-          const bool limit = spring_dashpot_slider(history + offset_rolling, n, vroll, k_roll,
-                                                   gamma_roll, mu_roll * fn0, dt,
-                                                   history_update, fr);
+          const bool limit =
+              spring_dashpot_slider(history + offset_rolling, n, vroll, k_roll, gamma_roll,
+                                    mu_roll * fn0, dt, history_update, fr);
           cross3(n, fr, nxf);
           for (int d = 0; d < 3; d++) {
             ti[d] += reff * nxf[d];
@@ -708,14 +737,7 @@ void PairGranularRognon::eval()
           for (int d = 0; d < 3; d++) torque[j][d] += tj[d];
       }
 
-      f[i][0] += fx;
-      f[i][1] += fy;
-      f[i][2] += fz;
-      if (newton_pair || (j < nlocal)) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        f[j][2] -= fz;
-      }
+      add_pair_force(f, i, j, fx, fy, fz, newton_pair || (j < nlocal));
 
       if (EVFLAG) {
         if (eflag_either)
@@ -817,14 +839,14 @@ static std::string coeff_text(const PairGranularRognon::Param &p)
 {
   std::string text = fmt::format("kn {:.16g} damp {:.16g}", p.kn, p.eta_n0);
   if (p.cohesion) text += fmt::format(" cohesion {:.16g} {:.16g}", p.fc, p.range);
-  if (p.tangential) text += fmt::format(" tangential {:.16g} {:.16g} {:.16g}", p.kt, p.x_gt, p.mu_s);
+  if (p.tangential)
+    text += fmt::format(" tangential {:.16g} {:.16g} {:.16g}", p.kt, p.x_gt, p.mu_s);
   return text;
 }
 
 void PairGranularRognon::write_data(FILE *fp)
 {
-  for (int i = 1; i <= atom->ntypes; i++)
-    fmt::print(fp, "{} {}\n", i, coeff_text(param[i][i]));
+  for (int i = 1; i <= atom->ntypes; i++) fmt::print(fp, "{} {}\n", i, coeff_text(param[i][i]));
 }
 
 void PairGranularRognon::write_data_all(FILE *fp)
@@ -895,28 +917,14 @@ double PairGranularRognon::single(int i, int j, int itype, int jtype, double rsq
     fforce = rognon_gap_force(p.fc, p.range, delta) / r;
     return rognon_gap_energy(p.fc, p.range, delta);
   }
-  if (r == 0.0)
-    error->one(FLERR, "Pair granular/rognon: atoms {} and {} have coincident centres",
-               atom->tag[i], atom->tag[j]);
-
   double **x = atom->x;
-  double **v = atom->v;
   double **omega = atom->omega;
-
-  const double rinv = 1.0 / r;
-  const double n[3] = {(x[i][0] - x[j][0]) * rinv, (x[i][1] - x[j][1]) * rinv,
-                       (x[i][2] - x[j][2]) * rinv};
-  const double reff = radi * radj / radsum;
-  const double a = sqrt(reff * delta);
-  const double meff = effective_mass(i, j);
-
-  const double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-  const double vnn = dot3(vr, n);
-  const double eta_n = p.eta_n0 * meff * a;
-  const double fc = cohesive ? p.fc : 0.0;
-  const double fntot = rognon_contact_force(p.kn, a, delta, fc) - eta_n * vnn;
+  Contact c;
+  touching_contact<1>(i, j, p, x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2], rsq, c);
+  const double *n = c.n, *vr = c.vr;
+  const double a = c.a, vnn = c.vnn, eta_n = c.eta_n, fntot = c.fntot;
   const double fn0 = fabs(fntot + p.fn0_shift);
-  fforce = fntot * rinv;
+  fforce = fntot / r;
   svector[5] = fn0;
 
   if ((history_terms & HISTORY_SLIDING) && p.tangential) {
@@ -931,8 +939,7 @@ double PairGranularRognon::single(int i, int j, int itype, int jtype, double rsq
     double vtr[3];
     contact_sliding_velocity(vr, vnn, n, radi, omega[i], radj, omega[j], vtr);
     // a local copy of the spring and update = false: the history stays as it is
-    spring_dashpot_slider(spring, n, vtr, p.kt, p.x_gt * eta_n, p.mu_s * fn0, dt, false,
-                          svector);
+    spring_dashpot_slider(spring, n, vtr, p.kt, p.x_gt * eta_n, p.mu_s * fn0, dt, false, svector);
     svector[3] = sqrt(dot3(svector, svector));
   }
 

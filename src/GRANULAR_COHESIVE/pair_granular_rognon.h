@@ -41,18 +41,17 @@ class PairGranularRognon : public Pair {
 
   // contact law of one type pair
   struct Param {
-    double kn;          // Hertz stiffness: F = kn sqrt(R_eff) delta^(3/2)
-    double eta_n0;      // viscoelastic damping: eta_n = eta_n0 m_eff a
-    double fc;          // cohesive force at contact
-    double range;       // cohesion range D beyond contact
-    double kt;          // sliding spring stiffness
-    double x_gt;        // tangential damping eta_t = x_gt eta_n
-    double mu_s;        // sliding friction coefficient
-    double fn0_shift;   // added to the net normal force for the Coulomb limit
-    int cohesion;       // 1 if "cohesion" was given
-    int tangential;     // 1 if "tangential" was given
+    double kn;           // Hertz stiffness: F = kn sqrt(R_eff) delta^(3/2)
+    double eta_n0;       // viscoelastic damping: eta_n = eta_n0 m_eff a
+    double fc;           // cohesive force at contact
+    double range;        // cohesion range D beyond contact
+    double kt;           // sliding spring stiffness
+    double x_gt;         // tangential damping eta_t = x_gt eta_n
+    double mu_s;         // sliding friction coefficient
+    double fn0_shift;    // added to the net normal force for the Coulomb limit
+    int cohesion;        // 1 if "cohesion" was given
+    int tangential;      // 1 if "tangential" was given
   };
-
 
  protected:
   enum { FNCRIT_SHIFTED, FNCRIT_NET };
@@ -98,6 +97,13 @@ class PairGranularRognon : public Pair {
     return {{&PairGranularRognon::eval<int((I >> 4) & 1), int((I >> 3) & 1), int((I >> 2) & 1),
                                        int((I >> 1) & 1), int(I & 1)>...}};
   }
+  // geometry, kinematics and normal force of a touching pair
+  struct Contact {
+    double n[3], delta, reff, a, meff, vr[3], vnn, eta_n, fntot;
+  };
+  template <int COHESION>
+  void touching_contact(int i, int j, const Param &p, double delx, double dely, double delz,
+                        double rsq, Contact &c) const;
   int find_neighbor_index(int, int);
   double effective_mass(int, int) const;
 };
