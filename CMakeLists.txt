@@ -24,6 +24,11 @@ file(GLOB GC_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/GRANULAR_COHESI
 add_library(granularcohesiveplugin MODULE ${GC_SOURCES})
 target_include_directories(granularcohesiveplugin PRIVATE ${PROJECT_SOURCE_DIR}/src/GRANULAR_COHESIVE)
 target_link_libraries(granularcohesiveplugin PRIVATE lammps)
+# inline the contact helpers into the specialised loops: without this, -fPIC
+# code keeps every out-of-line member callable from outside (interposable)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(granularcohesiveplugin PRIVATE -fno-semantic-interposition)
+endif()
 set_target_properties(granularcohesiveplugin PROPERTIES PREFIX "" SUFFIX ".so")
 if(CMAKE_SYSTEM_NAME STREQUAL Darwin)
   set_target_properties(granularcohesiveplugin PROPERTIES LINK_FLAGS "-Wl,-undefined,dynamic_lookup")

@@ -4,14 +4,17 @@
 All variants run side by side in one LAMMPS input on the same packing (a data
 file from in.prepare_packing), each from the same state: read_data, small
 random velocities and spins, 100 warm-up steps, then the timed steps.  The
-table gives the loop rate, the Pair time per step (slowest rank) and the ratio
-of Pair times against the matching stock style.
+variants are repeated in rounds (all variants once per round), so that a slow
+phase of the machine hits all of them alike.  The table gives medians over the
+rounds: the loop rate, the Pair time per step (slowest rank), and the ratio of
+Pair times against the matching stock style, taken within each round.
 
-    bench/pair_throughput.py build/bench/packing.32k.data --steps 1000 --np 1
+    bench/pair_throughput.py build/bench/packing.32k.data --steps 1000 --np 1 --rounds 3
 """
 
 import argparse
 import os
+from statistics import median
 import re
 import subprocess
 import sys
@@ -48,26 +51,32 @@ VARIANTS = [
 ]
 
 
-def make_input(data, steps):
+def make_input(data, steps, rounds):
     lines = []
-    for label, pair, _ in VARIANTS:
-        lines += [
-            "clear", f'print "VARIANT {label}"', "units lj", "atom_style sphere",
-            "atom_modify map array", "comm_modify vel yes", f"read_data {data}", pair,
-            "velocity all create 1e-4 8271 loop geom",
-            "variable wx atom 0.01*sin(17.0*x+3.0*y)", "set group all omega v_wx v_wx v_wx",
-            "fix integrate all nve/sphere", "timestep 0.005", "thermo 0", "run 100 post no",
-            f"run {steps}"
-        ]
+    for rnd in range(rounds):
+        for label, pair, _ in VARIANTS:
+            lines += variant_input(data, steps, rnd, label, pair)
     return "\n".join(lines) + "\n"
 
 
+def variant_input(data, steps, rnd, label, pair):
+    return [
+        "clear", f'print "VARIANT {rnd} {label}"', "units lj", "atom_style sphere",
+        "atom_modify map array", "comm_modify vel yes", f"read_data {data}", pair,
+        "velocity all create 1e-4 8271 loop geom", "variable wx atom 0.01*sin(17.0*x+3.0*y)",
+        "set group all omega v_wx v_wx v_wx", "fix integrate all nve/sphere", "timestep 0.005",
+        "thermo 0", "run 100 post no", f"run {steps}"
+    ]
+
+
 def parse(log):
+    """{(round, label): {loop, procs, steps, atoms, pair_min, pair_max}}"""
     results = {}
     label = None
     for line in log.splitlines():
         if line.startswith("VARIANT "):
-            label = line[len("VARIANT "):].strip()
+            rnd, name = line[len("VARIANT "):].strip().split(" ", 1)
+            label = (int(rnd), name)
             continue
         m = re.match(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", line)
         if m and label:
@@ -85,13 +94,14 @@ def main():
     parser.add_argument("data")
     parser.add_argument("--steps", type=int, default=1000)
     parser.add_argument("--np", type=int, default=1)
+    parser.add_argument("--rounds", type=int, default=3)
     args = parser.parse_args()
 
     work = os.path.join(ROOT, "build", "bench")
     os.makedirs(work, exist_ok=True)
     infile = os.path.join(work, "in.pair_throughput")
     with open(infile, "w") as f:
-        f.write(make_input(os.path.abspath(args.data), args.steps))
+        f.write(make_input(os.path.abspath(args.data), args.steps, args.rounds))
     cmd = [os.path.join(ROOT, "bin", "lmp"), "-in", infile, "-log",
            os.path.join(work, f"log.pair_throughput.np{args.np}"), "-screen", "none"]
     if args.np > 1:
@@ -101,16 +111,19 @@ def main():
     with open(os.path.join(work, f"log.pair_throughput.np{args.np}")) as f:
         results = parse(f.read())
 
-    print(f"# {args.steps} steps, {args.np} rank(s), data {os.path.basename(args.data)}")
+    print(f"# {args.steps} steps, {args.np} rank(s), {args.rounds} rounds, "
+          f"data {os.path.basename(args.data)}, medians over the rounds")
     print(f"{'variant':42s} {'Matom-step/s':>12s} {'Pair us/step':>12s} {'Pair ratio':>10s}")
     for label, _, reference in VARIANTS:
-        r = results[label]
-        rate = r["atoms"] * r["steps"] / r["loop"] / 1e6
-        pair = r["pair_max"] / r["steps"] * 1e6
+        runs = [results[(rnd, label)] for rnd in range(args.rounds)]
+        rate = median([r["atoms"] * r["steps"] / r["loop"] / 1e6 for r in runs])
+        pair = median([r["pair_max"] / r["steps"] * 1e6 for r in runs])
         ratio = ""
         if reference:
-            ref = results[reference]
-            ratio = f"{ref['pair_max'] / r['pair_max']:.2f}x"
+            ratio = "{:.2f}x".format(median([
+                results[(rnd, reference)]["pair_max"] / results[(rnd, label)]["pair_max"]
+                for rnd in range(args.rounds)
+            ]))
         print(f"{label:42s} {rate:12.2f} {pair:12.1f} {ratio:>10s}")
     return 0
 

@@ -109,10 +109,10 @@ namespace GranularCohesive {
       // rotate the spring into the current tangent plane, keeping its length
       const double sn = dot3(spring, n);
       if (std::fabs(sn) * k > FRAME_EPSILON * fcrit) {
-        const double len = std::sqrt(dot3(spring, spring));
+        const double lensq = dot3(spring, spring);
         double proj[3] = {spring[0] - sn * n[0], spring[1] - sn * n[1], spring[2] - sn * n[2]};
-        const double plen = std::sqrt(dot3(proj, proj));
-        const double scale = (plen > 0.0) ? len / plen : 0.0;
+        const double plensq = dot3(proj, proj);
+        const double scale = (plensq > 0.0) ? std::sqrt(lensq / plensq) : 0.0;
         spring[0] = proj[0] * scale;
         spring[1] = proj[1] * scale;
         spring[2] = proj[2] * scale;

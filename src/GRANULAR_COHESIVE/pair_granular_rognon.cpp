@@ -544,6 +544,20 @@ static inline void add_pair_force(double **f, int i, int j, double fx, double fy
 }
 
 /* ----------------------------------------------------------------------
+   reduced mass of a pair; a grain of the fix freeze group is immovable
+------------------------------------------------------------------------- */
+
+double PairGranularRognon::effective_mass(int i, int j) const
+{
+  const double *rmass = atom->rmass;
+  if (freeze_group_bit) {
+    if (atom->mask[i] & freeze_group_bit) return rmass[j];
+    if (atom->mask[j] & freeze_group_bit) return rmass[i];
+  }
+  return rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+}
+
+/* ----------------------------------------------------------------------
    a touching pair (delta > 0): normal, overlap, contact radius, reduced
    mass, relative velocity and the normal force F_ne + F_damp
 ------------------------------------------------------------------------- */
@@ -861,18 +875,6 @@ void PairGranularRognon::write_data_all(FILE *fp)
 void PairGranularRognon::reset_dt()
 {
   dt = update->dt;
-}
-
-/* ----------------------------------------------------------------------
-   reduced mass of a pair; a grain of the fix freeze group is immovable
-------------------------------------------------------------------------- */
-
-double PairGranularRognon::effective_mass(int i, int j) const
-{
-  const double *rmass = atom->rmass;
-  if (atom->mask[i] & freeze_group_bit) return rmass[j];
-  if (atom->mask[j] & freeze_group_bit) return rmass[i];
-  return rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
 }
 
 /* ----------------------------------------------------------------------

@@ -102,10 +102,10 @@ class PairGranularRognon : public Pair {
     double n[3], delta, reff, a, meff, vr[3], vnn, eta_n, fntot;
   };
   template <int COHESION>
-  void touching_contact(int i, int j, const Param &p, double delx, double dely, double delz,
+  inline void touching_contact(int i, int j, const Param &p, double delx, double dely, double delz,
                         double rsq, Contact &c) const;
   int find_neighbor_index(int, int);
-  double effective_mass(int, int) const;
+  inline double effective_mass(int, int) const;
 };
 
 }    // namespace LAMMPS_NS
