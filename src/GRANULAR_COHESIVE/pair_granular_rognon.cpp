@@ -564,13 +564,13 @@ double PairGranularRognon::effective_mass(int i, int j) const
 
 template <int COHESION>
 void PairGranularRognon::touching_contact(int i, int j, const Param &p, double delx, double dely,
-                                          double delz, double rsq, Contact &c) const
+                                          double delz, double rsq, double radi, double radj,
+                                          Contact &c) const
 {
   const double r = sqrt(rsq);
   if (r == 0.0)
     error->one(FLERR, "Pair granular/rognon: atoms {} and {} have coincident centres", atom->tag[i],
                atom->tag[j]);
-  const double radi = atom->radius[i], radj = atom->radius[j];
   const double rinv = 1.0 / r;
   c.n[0] = delx * rinv;
   c.n[1] = dely * rinv;
@@ -672,7 +672,7 @@ void PairGranularRognon::eval()
       }
 
       Contact c;
-      touching_contact<COHESION>(i, j, p, delx, dely, delz, rsq, c);
+      touching_contact<COHESION>(i, j, p, delx, dely, delz, rsq, radi, radj, c);
       const double *n = c.n, *vr = c.vr;
       const double delta = c.delta, reff = c.reff, a = c.a, vnn = c.vnn, eta_n = c.eta_n;
       const double fntot = c.fntot;
@@ -922,7 +922,8 @@ double PairGranularRognon::single(int i, int j, int itype, int jtype, double rsq
   double **x = atom->x;
   double **omega = atom->omega;
   Contact c;
-  touching_contact<1>(i, j, p, x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2], rsq, c);
+  touching_contact<1>(i, j, p, x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2], rsq, radi,
+                      radj, c);
   const double *n = c.n, *vr = c.vr;
   const double a = c.a, vnn = c.vnn, eta_n = c.eta_n, fntot = c.fntot;
   const double fn0 = fabs(fntot + p.fn0_shift);

@@ -103,7 +103,7 @@ class PairGranularRognon : public Pair {
   };
   template <int COHESION>
   inline void touching_contact(int i, int j, const Param &p, double delx, double dely, double delz,
-                        double rsq, Contact &c) const;
+                               double rsq, double radi, double radj, Contact &c) const;
   int find_neighbor_index(int, int);
   inline double effective_mass(int, int) const;
 };
