@@ -54,6 +54,10 @@ add_lammps_test(test_fix_friction)
 register_lammps_test(test_fix_friction 1)
 register_lammps_test(test_fix_friction 2)
 register_lammps_test(test_fix_friction 4)
+add_lammps_test(test_fix_nph_sphere_ramp)
+register_lammps_test(test_fix_nph_sphere_ramp 1)
+register_lammps_test(test_fix_nph_sphere_ramp 2)
+register_lammps_test(test_fix_nph_sphere_ramp 4)
 
 # LAMMPS' YAML harness, inputs in force-styles/.  The fix-timestep driver of
 # LAMMPS trees before 2026 hard-wires its molecular test system: our fix

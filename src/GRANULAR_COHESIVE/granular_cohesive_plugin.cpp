@@ -8,6 +8,7 @@
 
 #include "fix_friction_rolling.h"
 #include "fix_friction_twisting.h"
+#include "fix_nph_sphere_ramp.h"
 #include "pair_granular_rognon.h"
 
 using namespace LAMMPS_NS;
@@ -41,6 +42,8 @@ const StyleEntry package_styles[] = {
      nullptr, &create_with_args<FixFrictionRolling>},
     {"fix", "friction/twisting", "Twisting resistance on the contacts of pair granular/rognon",
      nullptr, &create_with_args<FixFrictionTwisting>},
+    {"fix", "nph/sphere/ramp", "Nose-Hoover barostat for spheres, pressure ramped then held",
+     nullptr, &create_with_args<FixNPHSphereRamp>},
 };
 
 }    // namespace

@@ -1,0 +1,152 @@
+/* ----------------------------------------------------------------------
+   GRANULAR_COHESIVE package for LAMMPS
+
+   fix nph/sphere/ramp: fix nph/sphere whose target stress follows
+     P(t) = P_start + (P_stop - P_start) min(1, (t - t0) / tau_ramp)
+   in simulation time t, independent of how the work is split into runs, of
+   timestep changes and of restarts; held at P_stop after the ramp.
+------------------------------------------------------------------------- */
+
+#include "fix_nph_sphere_ramp.h"
+
+#include "comm.h"
+#include "error.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+using namespace LAMMPS_NS;
+
+/* ----------------------------------------------------------------------
+   fix ID all nph/sphere/ramp <fix nph/sphere arguments> ramp TAU [origin T0]
+------------------------------------------------------------------------- */
+
+FixNPHSphereRamp::RampArgs::RampArgs(LAMMPS *lmp, int narg, char **arg) :
+    tau_ramp(-1.0), origin(std::numeric_limits<double>::quiet_NaN())
+{
+  bool have_ramp = false;
+  for (int iarg = 0; iarg < narg; iarg++) {
+    if (iarg >= 3 && strcmp(arg[iarg], "ramp") == 0) {
+      if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix nph/sphere/ramp ramp", lmp->error);
+      tau_ramp = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(tau_ramp > 0.0) || !std::isfinite(tau_ramp))
+        lmp->error->all(FLERR, "Fix nph/sphere/ramp ramp time must be > 0, got {}", arg[iarg + 1]);
+      have_ramp = true;
+      iarg++;
+    } else if (iarg >= 3 && strcmp(arg[iarg], "origin") == 0) {
+      if (iarg + 1 >= narg)
+        utils::missing_cmd_args(FLERR, "fix nph/sphere/ramp origin", lmp->error);
+      origin = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      iarg++;
+    } else
+      rest.push_back(arg[iarg]);
+  }
+  if (!have_ramp) lmp->error->all(FLERR, "Fix nph/sphere/ramp requires keyword ramp TAU_RAMP");
+}
+
+FixNPHSphereRamp::FixNPHSphereRamp(LAMMPS *lmp, int narg, char **arg) :
+    FixNPHSphereRamp(lmp, RampArgs(lmp, narg, arg))
+{
+}
+
+FixNPHSphereRamp::FixNPHSphereRamp(LAMMPS *lmp, RampArgs &&ramp) :
+    FixNPHSphere(lmp, static_cast<int>(ramp.rest.size()), ramp.rest.data()), tau_ramp(ramp.tau_ramp)
+{
+  if (igroup != 0) error->all(FLERR, "Fix nph/sphere/ramp must use group all");
+
+  ramp_origin = std::isnan(ramp.origin) ? current_time() : ramp.origin;
+  for (int i = 0; i < 6; i++) {
+    ramp_start[i] = p_start[i];
+    ramp_stop[i] = p_stop[i];
+  }
+
+  // one more vector element: the current hydrostatic target pressure
+  base_size_vector = size_vector;
+  size_vector++;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixNPHSphereRamp::init()
+{
+  FixNPHSphere::init();
+  if (comm->me == 0)
+    utils::logmesg(lmp, "Fix {} (nph/sphere/ramp): target pressure is f_{}[{}]\n", id, id,
+                   base_size_vector + 1);
+}
+
+/* ----------------------------------------------------------------------
+   simulation time of the current step, whatever timestep changes happened
+------------------------------------------------------------------------- */
+
+double FixNPHSphereRamp::current_time() const
+{
+  return update->atime + (update->ntimestep - update->atimestep) * update->dt;
+}
+
+/* ----------------------------------------------------------------------
+   fix nh interpolates between p_start and p_stop over one run: setting
+   both to the ramp value makes its target the ramp value at this step
+------------------------------------------------------------------------- */
+
+void FixNPHSphereRamp::set_ramp_target()
+{
+  const double progress = std::min(1.0, std::max(0.0, (current_time() - ramp_origin) / tau_ramp));
+  for (int i = 0; i < 6; i++)
+    p_start[i] = p_stop[i] = ramp_start[i] + progress * (ramp_stop[i] - ramp_start[i]);
+}
+
+void FixNPHSphereRamp::setup(int vflag)
+{
+  set_ramp_target();
+  FixNPHSphere::setup(vflag);
+}
+
+void FixNPHSphereRamp::initial_integrate(int vflag)
+{
+  set_ramp_target();
+  FixNPHSphere::initial_integrate(vflag);
+}
+
+/* ----------------------------------------------------------------------
+   the vector of fix nph/sphere, then the hydrostatic target pressure
+------------------------------------------------------------------------- */
+
+double FixNPHSphereRamp::compute_vector(int n)
+{
+  if (n < base_size_vector) return FixNPHSphere::compute_vector(n);
+  return p_hydro;
+}
+
+/* ----------------------------------------------------------------------
+   restart: the state of fix nph/sphere, then the ramp origin and duration
+------------------------------------------------------------------------- */
+
+int FixNPHSphereRamp::size_restart_global()
+{
+  return FixNPHSphere::size_restart_global() + 2;
+}
+
+int FixNPHSphereRamp::pack_restart_data(double *list)
+{
+  int n = FixNPHSphere::pack_restart_data(list);
+  list[n++] = ramp_origin;
+  list[n++] = tau_ramp;
+  return n;
+}
+
+void FixNPHSphereRamp::restart(char *buf)
+{
+  FixNPHSphere::restart(buf);
+  const auto *list = reinterpret_cast<const double *>(buf);
+  const int n = FixNPHSphere::size_restart_global();
+  ramp_origin = list[n];
+  if (list[n + 1] != tau_ramp)
+    error->warning(FLERR,
+                   "Fix nph/sphere/ramp: ramp time {} differs from {} in the restart file; the "
+                   "ramp continues from time {} with the new ramp time",
+                   tau_ramp, list[n + 1], ramp_origin);
+}

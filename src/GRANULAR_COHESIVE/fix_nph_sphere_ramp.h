@@ -1,0 +1,54 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   GRANULAR_COHESIVE package for LAMMPS
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(nph/sphere/ramp,FixNPHSphereRamp);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_NPH_SPHERE_RAMP_H
+#define LMP_FIX_NPH_SPHERE_RAMP_H
+
+#include "fix_nph_sphere.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixNPHSphereRamp : public FixNPHSphere {
+ public:
+  FixNPHSphereRamp(class LAMMPS *, int, char **);
+  void init() override;
+  void setup(int) override;
+  void initial_integrate(int) override;
+  double compute_vector(int) override;
+  void restart(char *) override;
+
+ protected:
+  // the arguments of fix nph/sphere, with the ramp keywords taken out
+  struct RampArgs {
+    RampArgs(class LAMMPS *, int, char **);
+    std::vector<char *> rest;
+    double tau_ramp;
+    double origin;    // simulation time the ramp starts, NaN: when the fix is defined
+  };
+  FixNPHSphereRamp(class LAMMPS *, RampArgs &&);
+
+  double tau_ramp;                       // duration of the ramp
+  double ramp_origin;                    // simulation time at which the ramp starts
+  double ramp_start[6], ramp_stop[6];    // P_start, P_stop of each component
+  int base_size_vector;                  // length of the fix nph/sphere vector
+
+  double current_time() const;
+  void set_ramp_target();
+  int size_restart_global() override;
+  int pack_restart_data(double *) override;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

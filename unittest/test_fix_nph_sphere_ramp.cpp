@@ -1,0 +1,195 @@
+/* ----------------------------------------------------------------------
+   GRANULAR_COHESIVE: fix nph/sphere/ramp.  Runs on all ranks (ctest: 1, 2, 4).
+------------------------------------------------------------------------- */
+
+#include "lammps_test_util.h"
+
+#include "domain.h"
+#include "fix.h"
+#include "modify.h"
+#include "update.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+using GcTest::Lammps;
+using GcTest::max_relative_difference;
+using GcTest::packing;
+
+namespace {
+
+const char FRICTIONAL[] = "pair_style granular/rognon\n"
+                          "pair_coeff * * kn 1000 damp 200 tangential 285.7 0.5 0.5\n"
+                          "velocity all set 0 0 0\n"
+                          "timestep 0.005\n";
+
+// the target pressure: the last element of the fix vector
+double target_of(Lammps &lmp, const char *id)
+{
+  auto *fix = lmp->modify->get_fix_by_id(id);
+  return fix->compute_vector(fix->size_vector - 1);
+}
+
+double simulation_time(Lammps &lmp)
+{
+  auto *update = lmp->update;
+  return update->atime + (update->ntimestep - update->atimestep) * update->dt;
+}
+
+}    // namespace
+
+TEST(PressureRamp, TargetFollowsSimulationTimeAcrossRunsAndTimesteps)
+{
+  Lammps lmp;
+  lmp.commands(packing());
+  lmp.commands(FRICTIONAL);
+  lmp.commands("run 0 post no\n"    // the ramp starts at the time the fix is defined
+               "fix baro all nph/sphere/ramp iso 0.002 0.05 5.0 ptemp 1e-4 ramp 20.0\n"
+               "fix damp all viscous 0.5");
+  const double t0 = simulation_time(lmp);
+  auto expected = [&](double t) {
+    return 0.002 + (0.05 - 0.002) * std::min(1.0, (t - t0) / 20.0);
+  };
+  const std::vector<std::pair<double, int>> schedule = {{0.005, 37}, {0.005, 500}, {0.0025, 211},
+                                                        {0.01, 300}, {0.005, 999}, {0.005, 2500}};
+  double tprev = t0;
+  for (const auto &[dt, nsteps] : schedule) {
+    lmp.commands(fmt::format("timestep {}\nrun {} post no", dt, nsteps));
+    const double t = simulation_time(lmp);
+    EXPECT_NEAR(t, tprev + dt * nsteps, 1e-9);
+    tprev = t;
+    EXPECT_NEAR(target_of(lmp, "baro"), expected(t), 1e-14) << "time " << t;
+  }
+  EXPECT_GT(tprev - t0, 20.0);    // the hold has been reached
+  EXPECT_DOUBLE_EQ(target_of(lmp, "baro"), 0.05);
+}
+
+TEST(PressureRamp, OriginKeywordDelaysTheRamp)
+{
+  Lammps lmp;
+  lmp.commands(packing());
+  lmp.commands(FRICTIONAL);
+  lmp.commands("fix baro all nph/sphere/ramp iso 0.0 0.01 5.0 ptemp 1e-4 ramp 10.0 origin 2.0\n"
+               "fix damp all viscous 0.5\nrun 200 post no");
+  EXPECT_DOUBLE_EQ(target_of(lmp, "baro"), 0.0);    // t = 1
+  lmp.commands("run 800 post no");                  // t = 5
+  EXPECT_NEAR(target_of(lmp, "baro"), 0.01 * 0.3, 1e-15);
+}
+
+TEST(PressureRamp, RestartInTheMiddleOfTheRampMatchesTheUninterruptedRun)
+{
+  const std::string file = fmt::format("ramp_np{}.restart", GcTest::comm_size());
+  const std::string model = std::string(FRICTIONAL) +
+      "fix baro all nph/sphere/ramp iso 0.0 0.02 5.0 ptemp 1e-4 ramp 20.0\n"
+      "fix damp all viscous 0.5\n";
+  std::vector<double> x_ref;
+  double box_ref, target_ref;
+  {
+    Lammps lmp;
+    lmp.commands(packing() + model);
+    lmp.commands("run 1000 post no\nwrite_restart " + file + "\nrun 1000 post no");
+    x_ref = lmp.gather("x");
+    box_ref = lmp->domain->prd[0];
+    target_ref = target_of(lmp, "baro");
+  }
+  Lammps lmp;
+  lmp.commands("read_restart " + file +
+               "\ncomm_modify vel yes\n"
+               "fix baro all nph/sphere/ramp iso 0.0 0.02 5.0 ptemp 1e-4 ramp 20.0\n"
+               "fix damp all viscous 0.5\nrun 1000 post no");
+  EXPECT_DOUBLE_EQ(target_of(lmp, "baro"), target_ref);
+  EXPECT_NEAR(target_ref, 0.02 * 10.0 / 20.0, 1e-15);
+  EXPECT_NEAR(lmp->domain->prd[0], box_ref, 1e-12 * box_ref);
+  EXPECT_LE(max_relative_difference(x_ref, lmp.gather("x")), 1e-12);
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (GcTest::comm_rank() == 0) std::remove(file.c_str());
+}
+
+TEST(PressureRamp, ConstantTargetIsFixNphSphere)
+{
+  auto run = [&](const std::string &fix) {
+    Lammps lmp;
+    lmp.commands(packing() + FRICTIONAL + fix + "\nfix damp all viscous 0.5\nrun 2000 post no");
+    return std::make_pair(lmp.gather("x"), lmp->domain->prd[0]);
+  };
+  auto [x_stock, box_stock] = run("fix baro all nph/sphere iso 0.01 0.01 5.0 ptemp 1e-4");
+  auto [x_ramp, box_ramp] = run("fix baro all nph/sphere/ramp iso 0.01 0.01 5.0 ptemp 1e-4 ramp 7");
+  EXPECT_DOUBLE_EQ(box_stock, box_ramp);
+  EXPECT_LE(max_relative_difference(x_stock, x_ramp), 1e-15);
+}
+
+// a frictional packing under the ramp settles at the held stress
+class PressureHold : public ::testing::TestWithParam<const char *> {};
+
+TEST_P(PressureHold, MeasuredStressReachesTheTarget)
+{
+  const std::string coupling = GetParam();
+  Lammps lmp;
+  lmp.commands(packing());
+  lmp.commands(FRICTIONAL);
+  if (coupling == "tri") lmp.commands("change_box all triclinic");
+  lmp.commands(fmt::format("fix baro all nph/sphere/ramp {} 0.0 0.02 5.0 ptemp 1e-4 ramp 20.0\n"
+                           "fix damp all viscous 0.5\n"
+                           "compute p all pressure thermo_temp\n"
+                           "variable pxx equal c_p[1]\nvariable pyy equal c_p[2]\n"
+                           "variable pzz equal c_p[3]\nvariable pxy equal c_p[4]\n"
+                           "variable pxz equal c_p[5]\nvariable pyz equal c_p[6]\n"
+                           "fix avg all ave/time 10 200 4000 v_pxx v_pyy v_pzz v_pxy v_pxz v_pyz\n"
+                           "thermo_style custom step press f_avg[1]\n"
+                           "run 12000 post no",
+                           coupling));
+  auto *avg = lmp->modify->get_fix_by_id("avg");
+  const double target = 0.02;
+  for (int k = 0; k < 3; k++) {
+    const double diagonal = avg->compute_vector(k);
+    if (coupling == "iso")
+      EXPECT_NEAR(diagonal, target, 0.2 * target) << "component " << k;
+    else
+      EXPECT_NEAR(diagonal, target, 0.05 * target) << "component " << k;
+  }
+  const double mean =
+      (avg->compute_vector(0) + avg->compute_vector(1) + avg->compute_vector(2)) / 3;
+  EXPECT_NEAR(mean, target, 0.03 * target);
+  if (coupling == "tri")
+    for (int k = 3; k < 6; k++) EXPECT_NEAR(avg->compute_vector(k), 0.0, 0.05 * target);
+}
+
+INSTANTIATE_TEST_SUITE_P(Coupling, PressureHold, ::testing::Values("iso", "aniso", "tri"));
+
+TEST(PressureRamp, AllRanksAgreeWithOneRank)
+{
+  const std::string input = packing() + FRICTIONAL +
+      "fix baro all nph/sphere/ramp iso 0.0 0.02 5.0 ptemp 1e-4 ramp 10.0\n"
+      "fix damp all viscous 0.5\nrun 1500 post no";
+  const auto serial = GcTest::run_state(MPI_COMM_SELF, input);
+  const auto all = GcTest::run_state(MPI_COMM_WORLD, input);
+  EXPECT_LE(max_relative_difference(serial.x, all.x), 1e-11);
+}
+
+TEST(PressureRampBadInput, ErrorsNameTheProblem)
+{
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"fix b all nph/sphere/ramp iso 0 1 5 ptemp 1e-4", "ramp TAU_RAMP"},
+      {"fix b all nph/sphere/ramp iso 0 1 5 ptemp 1e-4 ramp", "ramp"},
+      {"fix b all nph/sphere/ramp iso 0 1 5 ptemp 1e-4 ramp 0", "must be > 0"},
+      {"fix b all nph/sphere/ramp iso 0 1 5 ptemp 1e-4 ramp -3", "must be > 0"},
+      {"fix b all nph/sphere/ramp iso 0 1 5 ptemp 1e-4 ramp 10 origin", "origin"},
+      {"group one id 1\nfix b one nph/sphere/ramp iso 0 1 5 ptemp 1e-4 ramp 10", "group all"},
+      {"fix b all nph/sphere/ramp iso 0 1 5 ptemp 1e-4 ramp 10 bogus 3", "bogus"},
+      {"set group all omega 0 0 0\nfix b all nph/sphere/ramp iso 0 1 5 ramp 10\nrun 0 post no",
+       "ptemp"},
+      {"change_box all boundary p p f\nfix b all nph/sphere/ramp iso 0 1 5 ptemp 1e-4 ramp 10",
+       "non-periodic"},
+  };
+  for (const auto &[command, expected] : cases) {
+    Lammps lmp;
+    lmp.commands(packing());
+    lmp.commands(FRICTIONAL);
+    const std::string message = lmp.error_of(command);
+    EXPECT_NE(message.find(expected), std::string::npos)
+        << "command: " << command << "\nmessage: " << message;
+  }
+}
