@@ -1,0 +1,76 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   GRANULAR_COHESIVE package for LAMMPS
+
+   VoidGrid: a periodic grid of subcells distributed over MPI ranks in
+   bricks.  Each rank marks the subcells of its brick that intersect a
+   particle core, labels the connected components of the remaining (void)
+   subcells, and the ranks merge the labels across brick faces.  Only the
+   void subcells on brick faces and one (label, size) pair per component are
+   exchanged, never the whole grid.  Labels are the smallest global subcell
+   index of a void, so every result is the same on any number of ranks.
+   Knows nothing of LAMMPS.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_GRANULAR_COHESIVE_VOID_GRID_H
+#define LMP_GRANULAR_COHESIVE_VOID_GRID_H
+
+#include <mpi.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace LAMMPS_NS {
+namespace GranularCohesive {
+
+  class VoidGrid {
+   public:
+    struct Summary {
+      int64_t ncells;              // subcells in the grid
+      int64_t nvoid_cells;         // void subcells
+      int64_t nvoids;              // distinct voids (connected components)
+      int64_t nstructural;         // voids of at least `threshold` subcells
+      int64_t largest;             // subcells in the largest void
+      int64_t structural_cells;    // void subcells in structural voids
+    };
+
+    // n: subcells per dimension; lo, hi: first and last index of my brick;
+    // boxlo, prd: the periodic box
+    VoidGrid(MPI_Comm comm, const int n[3], const int lo[3], const int hi[3], const double boxlo[3],
+             const double prd[3]);
+
+    // mark the subcells of my brick that a sphere of radius r at x intersects
+    // (x may lie outside the box: periodic images are passed as such)
+    void mark_sphere(const double *x, double r);
+
+    // collective: label the voids; connectivity 6 or 26
+    Summary label(int connectivity, int64_t threshold);
+
+    // after label(): the void label of each subcell of my brick, -1 if filled,
+    // x fastest, then y, then z
+    const std::vector<int64_t> &labels() const { return label_; }
+    int64_t local_index(int i, int j, int k) const
+    {
+      return (static_cast<int64_t>(k - lo_[2]) * size_[1] + (j - lo_[1])) * size_[0] + (i - lo_[0]);
+    }
+
+   private:
+    MPI_Comm comm_;
+    int n_[3], lo_[3], hi_[3], size_[3];
+    double boxlo_[3], h_[3];
+    std::vector<unsigned char> filled_;
+    std::vector<int64_t> label_;
+
+    int64_t global_index(int i, int j, int k) const
+    {
+      return (static_cast<int64_t>(k) * n_[1] + j) * n_[0] + i;
+    }
+    bool mine(int i, int j, int k) const
+    {
+      return i >= lo_[0] && i <= hi_[0] && j >= lo_[1] && j <= hi_[1] && k >= lo_[2] && k <= hi_[2];
+    }
+  };
+
+}    // namespace GranularCohesive
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,308 @@
+/* ----------------------------------------------------------------------
+   GRANULAR_COHESIVE: compute voids/subcell against constructed cases and an
+   all-subcells, all-particles reference.  Runs on all ranks (1, 2, 4).
+------------------------------------------------------------------------- */
+
+#include "lammps_test_util.h"
+
+#include "compute.h"
+#include "domain.h"
+#include "modify.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+using GcTest::Lammps;
+
+namespace {
+
+enum { FV, NVC, NC, NDV, NSTRUCT, LARGEST, STRUCT_FRACTION };
+
+std::vector<double> voids_vector(Lammps &lmp, const char *id)
+{
+  auto *compute = lmp->modify->get_compute_by_id(id);
+  compute->compute_vector();
+  return {compute->vector, compute->vector + compute->size_vector};
+}
+
+// a periodic box of side L with no atoms yet
+std::string empty_box(double lx, double ly, double lz)
+{
+  return fmt::format("units lj\natom_style sphere\natom_modify map array\nboundary p p p\n"
+                     "region box block 0 {} 0 {} 0 {}\ncreate_box 1 box\n",
+                     lx, ly, lz);
+}
+
+// grains of radius r at the centres of all unit subcells of an L^3 box,
+// except those listed; returns the create_atoms commands
+std::string filled_but(int L, double r, const std::vector<std::array<int, 3>> &holes)
+{
+  std::string commands;
+  for (int k = 0; k < L; k++)
+    for (int j = 0; j < L; j++)
+      for (int i = 0; i < L; i++) {
+        if (std::find(holes.begin(), holes.end(), std::array<int, 3>{i, j, k}) != holes.end())
+          continue;
+        commands += fmt::format("create_atoms 1 single {} {} {}\n", i + 0.5, j + 0.5, k + 0.5);
+      }
+  return commands + fmt::format("set group all diameter {}\n", 2 * r);
+}
+
+/* ----------------------------------------------------------------------
+   reference: every subcell against every particle image, then a flood fill
+------------------------------------------------------------------------- */
+
+struct Reference {
+  long nvoid_cells = 0;
+  std::vector<long> sizes;    // sorted, largest first
+};
+
+Reference reference_voids(const std::vector<double> &x, const std::vector<double> &radius,
+                          const double *boxlo, const double *prd, double size, int connectivity)
+{
+  int n[3];
+  double h[3];
+  for (int d = 0; d < 3; d++) {
+    n[d] = std::max(1, static_cast<int>(std::floor(prd[d] / size)));
+    h[d] = prd[d] / n[d];
+  }
+  const long ncells = static_cast<long>(n[0]) * n[1] * n[2];
+  std::vector<char> filled(ncells, 0);
+  for (long c = 0; c < ncells; c++) {
+    const int ijk[3] = {static_cast<int>(c % n[0]), static_cast<int>((c / n[0]) % n[1]),
+                        static_cast<int>(c / (static_cast<long>(n[0]) * n[1]))};
+    for (std::size_t p = 0; p < radius.size() && !filled[c]; p++) {
+      // nearest periodic image: distance from the centre to the subcell
+      double dsq = 0.0;
+      for (int d = 0; d < 3; d++) {
+        const double lo = boxlo[d] + ijk[d] * h[d], hi = lo + h[d];
+        double best = 1e300;
+        for (int image = -1; image <= 1; image++) {
+          const double xc = x[3 * p + d] + image * prd[d];
+          const double g = (xc < lo) ? lo - xc : (xc > hi ? xc - hi : 0.0);
+          best = std::min(best, g);
+        }
+        dsq += best * best;
+      }
+      if (dsq < radius[p] * radius[p]) filled[c] = 1;
+    }
+  }
+  Reference ref;
+  std::vector<char> seen(ncells, 0);
+  for (long c = 0; c < ncells; c++) {
+    if (filled[c]) continue;
+    ref.nvoid_cells++;
+    if (seen[c]) continue;
+    long count = 0;
+    std::vector<long> stack = {c};
+    seen[c] = 1;
+    while (!stack.empty()) {
+      const long a = stack.back();
+      stack.pop_back();
+      count++;
+      const int i = a % n[0], j = (a / n[0]) % n[1], k = a / (static_cast<long>(n[0]) * n[1]);
+      for (int dk = -1; dk <= 1; dk++)
+        for (int dj = -1; dj <= 1; dj++)
+          for (int di = -1; di <= 1; di++) {
+            const int nz = (di != 0) + (dj != 0) + (dk != 0);
+            if (nz == 0 || (connectivity == 6 && nz > 1)) continue;
+            const long b =
+                ((static_cast<long>((k + dk + n[2]) % n[2]) * n[1] + (j + dj + n[1]) % n[1]) *
+                     n[0] +
+                 (i + di + n[0]) % n[0]);
+            if (!filled[b] && !seen[b]) {
+              seen[b] = 1;
+              stack.push_back(b);
+            }
+          }
+    }
+    ref.sizes.push_back(count);
+  }
+  std::sort(ref.sizes.rbegin(), ref.sizes.rend());
+  return ref;
+}
+
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   constructed cases
+------------------------------------------------------------------------- */
+
+TEST(VoidsConstructed, EmptyBoxIsOneVoid)
+{
+  Lammps lmp;
+  lmp.commands(empty_box(5.5, 5.5, 5.5) + "compute v all voids/subcell\nrun 0 post no");
+  auto v = voids_vector(lmp, "v");
+  EXPECT_DOUBLE_EQ(v[NC], 125.0);    // floor(5.5) = 5 subcells per side
+  EXPECT_DOUBLE_EQ(v[NVC], 125.0);
+  EXPECT_DOUBLE_EQ(v[FV], 1.0);
+  EXPECT_DOUBLE_EQ(v[NDV], 1.0);
+  EXPECT_DOUBLE_EQ(v[LARGEST], 125.0);
+  EXPECT_DOUBLE_EQ(v[NSTRUCT], 1.0);
+  EXPECT_DOUBLE_EQ(v[STRUCT_FRACTION], 1.0);
+}
+
+TEST(VoidsConstructed, FullBoxHasNoVoid)
+{
+  Lammps lmp;
+  lmp.commands(empty_box(6, 6, 6) + filled_but(6, 0.2, {}) +
+               "compute v all voids/subcell\nrun 0 post no");
+  auto v = voids_vector(lmp, "v");
+  EXPECT_DOUBLE_EQ(v[NVC], 0.0);
+  EXPECT_DOUBLE_EQ(v[FV], 0.0);
+  EXPECT_DOUBLE_EQ(v[NDV], 0.0);
+  EXPECT_DOUBLE_EQ(v[LARGEST], 0.0);
+  EXPECT_DOUBLE_EQ(v[STRUCT_FRACTION], 0.0);
+}
+
+TEST(VoidsConstructed, OneCavityOfKnownSize)
+{
+  std::vector<std::array<int, 3>> holes;
+  for (int k = 2; k < 5; k++)
+    for (int j = 2; j < 5; j++)
+      for (int i = 2; i < 5; i++) holes.push_back({i, j, k});
+  Lammps lmp;
+  lmp.commands(empty_box(8, 8, 8) + filled_but(8, 0.2, holes) +
+               "compute v all voids/subcell\nrun 0 post no");
+  auto v = voids_vector(lmp, "v");
+  EXPECT_DOUBLE_EQ(v[NVC], 27.0);
+  EXPECT_DOUBLE_EQ(v[NDV], 1.0);
+  EXPECT_DOUBLE_EQ(v[LARGEST], 27.0);
+  EXPECT_DOUBLE_EQ(v[NSTRUCT], 1.0);
+}
+
+TEST(VoidsConstructed, CavitiesJoinedThroughThePeriodicBoundaryAreOneVoid)
+{
+  // three holes on each side of the x boundary, same y and z
+  Lammps lmp;
+  lmp.commands(empty_box(8, 8, 8) +
+               filled_but(8, 0.2, {{0, 3, 3}, {1, 3, 3}, {2, 3, 3}, {7, 3, 3}, {6, 3, 3}}) +
+               "compute v all voids/subcell threshold 5\nrun 0 post no");
+  auto v = voids_vector(lmp, "v");
+  EXPECT_DOUBLE_EQ(v[NVC], 5.0);
+  EXPECT_DOUBLE_EQ(v[NDV], 1.0);
+  EXPECT_DOUBLE_EQ(v[LARGEST], 5.0);
+  EXPECT_DOUBLE_EQ(v[NSTRUCT], 1.0);
+}
+
+TEST(VoidsConstructed, DiagonalChainIsConnectedOnlyWith26Neighbors)
+{
+  Lammps lmp;
+  lmp.commands(empty_box(8, 8, 8) + filled_but(8, 0.2, {{1, 1, 1}, {2, 2, 2}, {3, 3, 3}}) +
+               "compute v6 all voids/subcell\n"
+               "compute v26 all voids/subcell connectivity 26\nrun 0 post no");
+  EXPECT_DOUBLE_EQ(voids_vector(lmp, "v6")[NDV], 3.0);
+  EXPECT_DOUBLE_EQ(voids_vector(lmp, "v26")[NDV], 1.0);
+  EXPECT_DOUBLE_EQ(voids_vector(lmp, "v26")[LARGEST], 3.0);
+}
+
+TEST(VoidsConstructed, NonIntegerBoxAndSubcellSize)
+{
+  Lammps lmp;
+  lmp.commands(empty_box(7.5, 6.2, 5.9) +
+               "create_atoms 1 single 1.0 1.0 1.0\n"
+               "set group all diameter 1.0\n"
+               "compute v all voids/subcell size 0.7\nrun 0 post no");
+  auto v = voids_vector(lmp, "v");
+  EXPECT_DOUBLE_EQ(v[NC], 10.0 * 8.0 * 8.0);    // floor(7.5/0.7) x floor(6.2/0.7) x ...
+  // subcell sides 0.75, 0.775, 0.7375; the core of radius 0.5 at (1,1,1) lies
+  // closer than 0.5 to 2 x 2 x 2 subcells of the first two layers and to the
+  // one subcell (1,1,2) of the third z layer (distance 0.475): 9 subcells
+  EXPECT_DOUBLE_EQ(v[NVC], 640.0 - 9.0);
+  EXPECT_DOUBLE_EQ(v[NDV], 1.0);
+}
+
+/* ----------------------------------------------------------------------
+   random bidisperse packings against the reference, several processor grids
+------------------------------------------------------------------------- */
+
+class VoidsRandom : public ::testing::TestWithParam<double> {};
+
+TEST_P(VoidsRandom, MatchTheAllPairsReference)
+{
+  const double phi = GetParam();
+  const int nprocs = GcTest::comm_size();
+  std::vector<std::string> grids = {""};
+  if (nprocs == 2) grids = {"processors 2 1 1", "processors 1 1 2"};
+  if (nprocs == 4) grids = {"processors 4 1 1", "processors 2 2 1", "processors 1 2 2"};
+  for (const auto &grid : grids) {
+    // 300 grains, half of diameter 1.4; nominal packing fraction phi
+    const double L = std::cbrt(300 * 39.0 * 3.14159265358979 / (125.0 * phi));
+    Lammps lmp;
+    lmp.commands(grid + "\n" + empty_box(L, L, L));
+    lmp.commands("create_atoms 1 random 150 8317 NULL\n"
+                 "set group all diameter 1.0\n"
+                 "group small type 1\n");
+    lmp.commands("create_atoms 1 random 150 9421 NULL\n"
+                 "group big subtract all small\n"
+                 "set group big diameter 1.4\n"
+                 "compute v6 all voids/subcell threshold 10\n"
+                 "compute v26 all voids/subcell connectivity 26 threshold 3\n"
+                 "compute half all voids/subcell size 0.5 threshold 20\n"
+                 "run 0 post no");
+    auto x = lmp.gather("x");
+    auto radius = lmp.gather("radius", 1);
+    struct Case {
+      const char *id;
+      double size;
+      int connectivity;
+      long threshold;
+    };
+    for (const Case &c :
+         {Case{"v6", 1.0, 6, 10}, Case{"v26", 1.0, 26, 3}, Case{"half", 0.5, 6, 20}}) {
+      const auto ref =
+          reference_voids(x, radius, lmp->domain->boxlo, lmp->domain->prd, c.size, c.connectivity);
+      auto v = voids_vector(lmp, c.id);
+      long structural = 0, structural_cells = 0;
+      for (long s : ref.sizes)
+        if (s >= c.threshold) {
+          structural++;
+          structural_cells += s;
+        }
+      SCOPED_TRACE(fmt::format("phi {} {} {}", phi, c.id, grid));
+      EXPECT_DOUBLE_EQ(v[NVC], ref.nvoid_cells);
+      EXPECT_DOUBLE_EQ(v[NDV], ref.sizes.size());
+      EXPECT_DOUBLE_EQ(v[LARGEST], ref.sizes.empty() ? 0 : ref.sizes.front());
+      EXPECT_DOUBLE_EQ(v[NSTRUCT], structural);
+      if (ref.nvoid_cells > 0)
+        EXPECT_DOUBLE_EQ(v[STRUCT_FRACTION], double(structural_cells) / ref.nvoid_cells);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(PackingFraction, VoidsRandom,
+                         ::testing::Values(0.05, 0.2, 0.35, 0.5, 0.64));
+
+/* ----------------------------------------------------------------------
+   bad input
+------------------------------------------------------------------------- */
+
+TEST(VoidsBadInput, ErrorsNameTheProblem)
+{
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"compute v all voids/subcell bogus 1", "bogus"},
+      {"compute v all voids/subcell size", "size"},
+      {"compute v all voids/subcell size 0", "size must be > 0"},
+      {"compute v all voids/subcell size -1", "size must be > 0"},
+      {"compute v all voids/subcell threshold 0", "threshold must be >= 1"},
+      {"compute v all voids/subcell connectivity 8", "connectivity must be 6 or 26"},
+      {"compute v all voids/subcell size 1e-4\nthermo_style custom step c_v[1]\nrun 0 post no",
+       "use a larger size"},
+      {"change_box all triclinic\ncompute v all voids/subcell\nthermo_style custom c_v[1]\n"
+       "run 0 post no",
+       "orthogonal box"},
+  };
+  for (const auto &[command, expected] : cases) {
+    Lammps lmp;
+    lmp.commands(empty_box(6, 6, 6) + "create_atoms 1 single 1 1 1\n");
+    const std::string message = lmp.error_of(command);
+    EXPECT_NE(message.find(expected), std::string::npos)
+        << "command: " << command << "\nmessage: " << message;
+  }
+}
