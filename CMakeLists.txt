@@ -24,6 +24,9 @@ file(GLOB GC_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/GRANULAR_COHESI
 add_library(granularcohesiveplugin MODULE ${GC_SOURCES})
 target_include_directories(granularcohesiveplugin PRIVATE ${PROJECT_SOURCE_DIR}/src/GRANULAR_COHESIVE)
 target_link_libraries(granularcohesiveplugin PRIVATE lammps)
+# the structure factor uses FFTW directly, so LAMMPS needs no KSPACE package
+find_package(FFTW3 REQUIRED)
+target_link_libraries(granularcohesiveplugin PRIVATE FFTW3::FFTW3)
 # inline the contact helpers into the specialised loops: without this, -fPIC
 # code keeps every out-of-line member callable from outside (interposable)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

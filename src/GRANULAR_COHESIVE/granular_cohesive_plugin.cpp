@@ -6,6 +6,7 @@
 #include "lammpsplugin.h"
 #include "version.h"
 
+#include "compute_structure_factor.h"
 #include "compute_voids_subcell.h"
 #include "fix_friction_rolling.h"
 #include "fix_friction_twisting.h"
@@ -43,6 +44,8 @@ const StyleEntry package_styles[] = {
      nullptr, &create_with_args<FixFrictionRolling>},
     {"fix", "friction/twisting", "Twisting resistance on the contacts of pair granular/rognon",
      nullptr, &create_with_args<FixFrictionTwisting>},
+    {"compute", "structure/factor", "Structure factor S(q) of particle centres, with FFTW", nullptr,
+     &create_with_args<ComputeStructureFactor>},
     {"compute", "voids/subcell", "Void fraction and distinct voids on a grid of subcells", nullptr,
      &create_with_args<ComputeVoidsSubcell>},
     {"fix", "nph/sphere/ramp", "Nose-Hoover barostat for spheres, pressure ramped then held",
