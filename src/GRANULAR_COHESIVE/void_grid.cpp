@@ -121,8 +121,22 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
         if (nonzero == 0 || (connectivity == 6 && nonzero > 1)) continue;
         offsets.push_back({di, dj, dk});
       }
+  // periodic index of i in [-1, n]: a table instead of a modulo per neighbor
+  std::vector<int> wrapped[3];
+  for (int d = 0; d < 3; d++) {
+    wrapped[d].resize(n_[d] + 2);
+    for (int i = -1; i <= n_[d]; i++) wrapped[d][i + 1] = ((i % n_[d]) + n_[d]) % n_[d];
+  }
   auto wrap = [&](int i, int d) {
-    return ((i % n_[d]) + n_[d]) % n_[d];
+    return wrapped[d][i + 1];
+  };
+  // a subcell can have a neighbor on another rank only on a face of my brick
+  // along a dimension that my brick does not span entirely
+  auto on_shared_face = [&](int i, int j, int k) {
+    const int ijk[3] = {i, j, k};
+    for (int d = 0; d < 3; d++)
+      if ((size_[d] < n_[d]) && ((ijk[d] == lo_[d]) || (ijk[d] == hi_[d]))) return true;
+    return false;
   };
 
   // 1. components inside my brick (union-find on local indices)
@@ -171,12 +185,10 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
         const int64_t c = local_index(i, j, k);
         if (filled_[c]) continue;
         label_[c] = root_label[find(c)];
-        for (const auto &o : offsets)
-          if (!mine(wrap(i + o[0], 0), wrap(j + o[1], 1), wrap(k + o[2], 2))) {
-            boundary.push_back(global_index(i, j, k));
-            boundary.push_back(label_[c]);
-            break;
-          }
+        if (on_shared_face(i, j, k)) {
+          boundary.push_back(global_index(i, j, k));
+          boundary.push_back(label_[c]);
+        }
       }
 
   // 2. merge across brick faces: every rank joins the same gathered pairs
