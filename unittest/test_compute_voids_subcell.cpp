@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
@@ -175,6 +177,48 @@ TEST(VoidsConstructed, OneCavityOfKnownSize)
   EXPECT_DOUBLE_EQ(v[NDV], 1.0);
   EXPECT_DOUBLE_EQ(v[LARGEST], 27.0);
   EXPECT_DOUBLE_EQ(v[NSTRUCT], 1.0);
+}
+
+TEST(VoidsConstructed, DumpGridWritesTheVoidLabelOfEverySubcell)
+{
+  std::vector<std::array<int, 3>> holes = {{5, 5, 5}, {5, 5, 6}};
+  for (int k = 2; k < 4; k++)
+    for (int j = 2; j < 4; j++)
+      for (int i = 2; i < 4; i++) holes.push_back({i, j, k});
+  const std::string file = fmt::format("voids_np{}.grid", GcTest::comm_size());
+  {
+    Lammps lmp;
+    lmp.commands(empty_box(8, 8, 8) + filled_but(8, 0.2, holes) +
+                 "compute v all voids/subcell
+"
+                 "dump d all grid 1 " + file + " c_v:grid:label
+"
+                 "dump_modify d sort id
+run 0 post no");
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (GcTest::comm_rank() == 0) {
+    std::ifstream in(file);
+    std::string line;
+    while (std::getline(in, line) && line.rfind("ITEM: GRID CELLS", 0) != 0) continue;
+    std::map<long, int> cells_of_label;
+    int filled = 0, ncells = 0;
+    long label;
+    while (in >> label) {
+      ncells++;
+      if (label < 0)
+        filled++;
+      else
+        cells_of_label[label]++;
+    }
+    EXPECT_EQ(ncells, 512);
+    EXPECT_EQ(filled, 512 - 10);
+    ASSERT_EQ(cells_of_label.size(), 2u);
+    // labels: the smallest global subcell index (x fastest) of each void
+    EXPECT_EQ(cells_of_label[(2 * 8 + 2) * 8 + 2], 8);
+    EXPECT_EQ(cells_of_label[(5 * 8 + 5) * 8 + 5], 2);
+    std::remove(file.c_str());
+  }
 }
 
 TEST(VoidsConstructed, CavitiesJoinedThroughThePeriodicBoundaryAreOneVoid)

@@ -11,6 +11,8 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "grid3d.h"
+#include "memory.h"
 #include "neighbor.h"
 #include "update.h"
 #include "void_grid.h"
@@ -32,7 +34,8 @@ enum { FV, NVC, NC, NDV, NSTRUCT, LARGEST, STRUCT_FRACTION, NVALUES };
 ------------------------------------------------------------------------- */
 
 ComputeVoidsSubcell::ComputeVoidsSubcell(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), subcell(1.0), threshold(10), connectivity(6), reach(0.0)
+    Compute(lmp, narg, arg), subcell(1.0), threshold(10), connectivity(6), reach(0.0),
+    grid3d(nullptr), label3d(nullptr), labels_step(-1)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -56,15 +59,64 @@ ComputeVoidsSubcell::ComputeVoidsSubcell(LAMMPS *lmp, int narg, char **arg) :
     iarg += 2;
   }
 
+  if (domain->triclinic) error->all(FLERR, "Compute voids/subcell requires an orthogonal box");
+
   vector_flag = 1;
   size_vector = NVALUES;
   extvector = 0;
   vector = new double[NVALUES];
+  pergrid_flag = 1;
+  setup_label_grid();
 }
 
 ComputeVoidsSubcell::~ComputeVoidsSubcell()
 {
   delete[] vector;
+  delete_label_grid();
+}
+
+/* ----------------------------------------------------------------------
+   subcells per dimension for the current box
+------------------------------------------------------------------------- */
+
+void ComputeVoidsSubcell::subcell_counts(int *n) const
+{
+  double ncells = 1.0;
+  for (int d = 0; d < 3; d++) {
+    const double count = std::max(1.0, std::floor(domain->prd[d] / subcell));
+    ncells *= count;
+    n[d] = static_cast<int>(std::min(1.0e9, count));
+  }
+  // the same test on every rank: an even share of the grid
+  if (ncells / comm->nprocs > MAX_LOCAL_SUBCELLS)
+    error->all(FLERR,
+               "Compute voids/subcell: {:.4g} subcells, {:.4g} per rank, exceed {:.4g} per rank: "
+               "use a larger size",
+               ncells, ncells / comm->nprocs, MAX_LOCAL_SUBCELLS);
+}
+
+/* ----------------------------------------------------------------------
+   the distributed grid of labels; its bricks are also the ones labeled
+------------------------------------------------------------------------- */
+
+void ComputeVoidsSubcell::setup_label_grid()
+{
+  delete_label_grid();
+  subcell_counts(ngrid);
+  grid3d = new Grid3d(lmp, world, ngrid[0], ngrid[1], ngrid[2]);
+  grid3d->setup_grid(lo_in[0], hi_in[0], lo_in[1], hi_in[1], lo_in[2], hi_in[2], lo_out[0],
+                     hi_out[0], lo_out[1], hi_out[1], lo_out[2], hi_out[2]);
+  memory->create3d_offset(label3d, lo_out[2], hi_out[2], lo_out[1], hi_out[1], lo_out[0], hi_out[0],
+                          "voids/subcell:label3d");
+  labels_step = -1;
+}
+
+void ComputeVoidsSubcell::delete_label_grid()
+{
+  delete grid3d;
+  grid3d = nullptr;
+  if (label3d) memory->destroy3d_offset(label3d, lo_out[2], lo_out[1], lo_out[0]);
+  label3d = nullptr;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -72,7 +124,6 @@ ComputeVoidsSubcell::~ComputeVoidsSubcell()
 void ComputeVoidsSubcell::init()
 {
   if (!atom->radius_flag) error->all(FLERR, "Compute voids/subcell requires atom attribute radius");
-  if (domain->triclinic) error->all(FLERR, "Compute voids/subcell requires an orthogonal box");
   if (!domain->xperiodic || !domain->yperiodic || !domain->zperiodic)
     error->all(FLERR, "Compute voids/subcell requires a periodic box");
   if (comm->layout == Comm::LAYOUT_TILED)
@@ -89,6 +140,10 @@ void ComputeVoidsSubcell::init()
     side = std::max(side, domain->prd[d] / std::max(1.0, std::floor(domain->prd[d] / subcell)));
   // subcells grow by less than a factor 2 while the box shrinks
   reach = maxrad_all + 2.0 * side + neighbor->skin;
+  int n[3];
+  subcell_counts(n);
+  if ((n[0] != ngrid[0]) || (n[1] != ngrid[1]) || (n[2] != ngrid[2])) setup_label_grid();
+
   if (comm->cutghostuser < reach) {
     comm->cutghostuser = reach;
     if (comm->me == 0)
@@ -102,28 +157,36 @@ void ComputeVoidsSubcell::compute_vector()
 {
   invoked_vector = update->ntimestep;
 
+  // the bricks of the label grid while the box keeps its subcell counts,
+  // else the same partition of the fractional sub-domains
   int n[3], lo[3], hi[3];
+  subcell_counts(n);
+  const bool on_label_grid = (n[0] == ngrid[0]) && (n[1] == ngrid[1]) && (n[2] == ngrid[2]);
   const double *split[3] = {comm->xsplit, comm->ysplit, comm->zsplit};
-  double ncells = 1.0;
   for (int d = 0; d < 3; d++) {
-    n[d] = std::max(1.0, std::min(1.0e9, std::floor(domain->prd[d] / subcell)));
-    const int loc = comm->myloc[d];
-    lo[d] = static_cast<int>(std::ceil(split[d][loc] * n[d]));
-    hi[d] = static_cast<int>(std::ceil(split[d][loc + 1] * n[d])) - 1;
-    ncells *= n[d];
+    if (on_label_grid) {
+      lo[d] = lo_in[d];
+      hi[d] = hi_in[d];
+    } else {
+      const int loc = comm->myloc[d];
+      lo[d] = static_cast<int>(std::ceil(split[d][loc] * n[d]));
+      hi[d] = static_cast<int>(std::ceil(split[d][loc + 1] * n[d])) - 1;
+    }
   }
-  // the same test on every rank: an even share of the grid
-  if (ncells / comm->nprocs > MAX_LOCAL_SUBCELLS)
-    error->all(FLERR,
-               "Compute voids/subcell: {:.4g} subcells, {:.4g} per rank, exceed {:.4g} per rank: "
-               "use a larger size",
-               ncells, ncells / comm->nprocs, MAX_LOCAL_SUBCELLS);
-
   VoidGrid grid(world, n, lo, hi, domain->boxlo, domain->prd);
   const int nall = atom->nlocal + atom->nghost;
   for (int i = 0; i < nall; i++)
     if (atom->mask[i] & groupbit) grid.mark_sphere(atom->x[i], atom->radius[i]);
   const VoidGrid::Summary s = grid.label(connectivity, threshold);
+
+  if (on_label_grid) {
+    const auto &labels = grid.labels();
+    for (int k = lo[2]; k <= hi[2]; k++)
+      for (int j = lo[1]; j <= hi[1]; j++)
+        for (int i = lo[0]; i <= hi[0]; i++)
+          label3d[k][j][i] = static_cast<double>(labels[grid.local_index(i, j, k)]);
+    labels_step = update->ntimestep;
+  }
 
   vector[FV] = static_cast<double>(s.nvoid_cells) / static_cast<double>(s.ncells);
   vector[NVC] = static_cast<double>(s.nvoid_cells);
@@ -133,4 +196,55 @@ void ComputeVoidsSubcell::compute_vector()
   vector[LARGEST] = static_cast<double>(s.largest);
   vector[STRUCT_FRACTION] =
       (s.nvoid_cells > 0) ? static_cast<double>(s.structural_cells) / s.nvoid_cells : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   per-subcell output: the void label (smallest global index of the
+   subcells of the void, x fastest), -1 for subcells that touch a core
+------------------------------------------------------------------------- */
+
+void ComputeVoidsSubcell::compute_pergrid()
+{
+  invoked_pergrid = update->ntimestep;
+  if (invoked_vector != update->ntimestep) compute_vector();
+  if (labels_step != update->ntimestep)
+    error->all(FLERR,
+               "Compute voids/subcell: the box changed the subcell grid from {}x{}x{} during the "
+               "run; write void labels (dump grid) in a run of its own, e.g. run 0",
+               ngrid[0], ngrid[1], ngrid[2]);
+}
+
+int ComputeVoidsSubcell::get_grid_by_name(const std::string &name, int &dim)
+{
+  if (name == "grid") {
+    dim = 3;
+    return 0;
+  }
+  return -1;
+}
+
+void *ComputeVoidsSubcell::get_grid_by_index(int index)
+{
+  return (index == 0) ? grid3d : nullptr;
+}
+
+int ComputeVoidsSubcell::get_griddata_by_name(int igrid, const std::string &name, int &ncol)
+{
+  if ((igrid == 0) && (name == "label")) {
+    ncol = 0;
+    return 0;
+  }
+  return -1;
+}
+
+void *ComputeVoidsSubcell::get_griddata_by_index(int index)
+{
+  return (index == 0) ? label3d : nullptr;
+}
+
+double ComputeVoidsSubcell::memory_usage()
+{
+  double cells = 1.0;
+  for (int d = 0; d < 3; d++) cells *= (hi_out[d] - lo_out[d] + 1);
+  return cells * sizeof(double);
 }

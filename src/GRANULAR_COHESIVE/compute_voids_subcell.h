@@ -21,12 +21,31 @@ class ComputeVoidsSubcell : public Compute {
   ~ComputeVoidsSubcell() override;
   void init() override;
   void compute_vector() override;
+  void compute_pergrid() override;
+
+  int get_grid_by_name(const std::string &, int &) override;
+  void *get_grid_by_index(int) override;
+  int get_griddata_by_name(int, const std::string &, int &) override;
+  void *get_griddata_by_index(int) override;
+  double memory_usage() override;
 
  private:
   double subcell;      // requested subcell side
   int threshold;       // subcells of a structural void
   int connectivity;    // 6 or 26
   double reach;        // ghost cutoff needed to see every core touching my subcells
+
+  // the grid of the per-subcell void labels, set up for the box at the start
+  // of a run (dump grid needs one grid size for the whole run)
+  class Grid3d *grid3d;
+  int ngrid[3];
+  int lo_in[3], hi_in[3], lo_out[3], hi_out[3];
+  double ***label3d;
+  bigint labels_step;    // step of the labels in label3d, -1 if none
+
+  void subcell_counts(int *) const;
+  void setup_label_grid();
+  void delete_label_grid();
 };
 
 }    // namespace LAMMPS_NS
