@@ -189,12 +189,11 @@ TEST(VoidsConstructed, DumpGridWritesTheVoidLabelOfEverySubcell)
   {
     Lammps lmp;
     lmp.commands(empty_box(8, 8, 8) + filled_but(8, 0.2, holes) +
-                 "compute v all voids/subcell
-"
-                 "dump d all grid 1 " + file + " c_v:grid:label
-"
-                 "dump_modify d sort id
-run 0 post no");
+                 "compute v all voids/subcell\n"
+                 "dump d all grid 1 " +
+                 file +
+                 " c_v:grid:label\n"
+                 "dump_modify d sort id\nrun 0 post no");
   }
   MPI_Barrier(MPI_COMM_WORLD);
   if (GcTest::comm_rank() == 0) {
