@@ -316,6 +316,26 @@ TEST_P(VoidsRandom, MatchTheAllPairsReference)
       if (ref.nvoid_cells > 0)
         EXPECT_DOUBLE_EQ(v[STRUCT_FRACTION], double(structural_cells) / ref.nvoid_cells);
     }
+
+    // the whole size histogram (6-connectivity, unit subcells): the number of
+    // voids of at least t subcells, for t = every size that occurs and one more
+    const auto ref = reference_voids(x, radius, lmp->domain->boxlo, lmp->domain->prd, 1.0, 6);
+    std::vector<long> thresholds;
+    for (long s : ref.sizes) {
+      thresholds.push_back(s);
+      thresholds.push_back(s + 1);
+    }
+    std::sort(thresholds.begin(), thresholds.end());
+    thresholds.erase(std::unique(thresholds.begin(), thresholds.end()), thresholds.end());
+    for (long t : thresholds) {
+      const std::string id = fmt::format("h{}", t);
+      lmp.commands(fmt::format("compute {} all voids/subcell threshold {}", id, t));
+      const long expected = std::count_if(ref.sizes.begin(), ref.sizes.end(), [t](long s) {
+        return s >= t;
+      });
+      EXPECT_DOUBLE_EQ(voids_vector(lmp, id.c_str())[NSTRUCT], expected)
+          << "threshold " << t << ", phi " << phi << " " << grid;
+    }
   }
 }
 

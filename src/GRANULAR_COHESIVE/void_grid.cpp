@@ -208,13 +208,19 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
       if (it != face_label.end()) sets.unite(faces[m + 1], it->second);
     }
   }
-  for (auto &value : label_)
-    if (value >= 0) value = sets.find(value);
+  // the merged label of each local component, then of each subcell
+  for (int64_t r = 0; r < nlocal; r++)
+    if (root_label[r] >= 0) root_label[r] = sets.find(root_label[r]);
+  for (int64_t c = 0; c < nlocal; c++)
+    if (!filled_[c]) label_[c] = root_label[find(c)];
 
-  // 3. size of every void: (label, count) of my subcells, summed over ranks
+  // 3. size of every void: (label, count) of my components, summed over ranks
+  std::vector<int64_t> component_size(nlocal, 0);
+  for (int64_t c = 0; c < nlocal; c++)
+    if (!filled_[c]) component_size[find(c)]++;
   std::unordered_map<int64_t, int64_t> local_size;
-  for (const auto value : label_)
-    if (value >= 0) local_size[value]++;
+  for (int64_t c = 0; c < nlocal; c++)
+    if (component_size[c] > 0) local_size[root_label[c]] += component_size[c];
   std::vector<int64_t> pairs;
   pairs.reserve(2 * local_size.size());
   for (const auto &entry : local_size) {
