@@ -11,7 +11,7 @@ FixStyle(friction/rolling,FixFrictionRolling);
 #ifndef LMP_FIX_FRICTION_ROLLING_H
 #define LMP_FIX_FRICTION_ROLLING_H
 
-#include "fix_friction_contact.h"
+#include "friction_contact.h"
 
 namespace LAMMPS_NS {
 

@@ -11,7 +11,7 @@ FixStyle(friction/twisting,FixFrictionTwisting);
 #ifndef LMP_FIX_FRICTION_TWISTING_H
 #define LMP_FIX_FRICTION_TWISTING_H
 
-#include "fix_friction_contact.h"
+#include "friction_contact.h"
 
 namespace LAMMPS_NS {
 

@@ -2,7 +2,7 @@
    GRANULAR_COHESIVE package for LAMMPS
 ------------------------------------------------------------------------- */
 
-#include "fix_friction_contact.h"
+#include "friction_contact.h"
 
 #include "error.h"
 #include "force.h"

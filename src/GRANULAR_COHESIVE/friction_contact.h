@@ -7,8 +7,8 @@
    the term and how many of those sit at its Coulomb limit.
 ------------------------------------------------------------------------- */
 
-#ifndef LMP_FIX_FRICTION_CONTACT_H
-#define LMP_FIX_FRICTION_CONTACT_H
+#ifndef LMP_FRICTION_CONTACT_H
+#define LMP_FRICTION_CONTACT_H
 
 #include "fix.h"
 
