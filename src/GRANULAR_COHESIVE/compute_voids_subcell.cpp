@@ -135,14 +135,13 @@ void ComputeVoidsSubcell::init()
   for (int i = 0; i < atom->nlocal; i++) maxrad = std::max(maxrad, atom->radius[i]);
   double maxrad_all;
   MPI_Allreduce(&maxrad, &maxrad_all, 1, MPI_DOUBLE, MPI_MAX, world);
-  double side = 0.0;
-  for (int d = 0; d < 3; d++)
-    side = std::max(side, domain->prd[d] / std::max(1.0, std::floor(domain->prd[d] / subcell)));
-  // subcells grow by less than a factor 2 while the box shrinks
-  reach = maxrad_all + 2.0 * side + neighbor->skin;
   int n[3];
   subcell_counts(n);
   if ((n[0] != ngrid[0]) || (n[1] != ngrid[1]) || (n[2] != ngrid[2])) setup_label_grid();
+  double side = 0.0;
+  for (int d = 0; d < 3; d++) side = std::max(side, domain->prd[d] / n[d]);
+  // subcells grow by less than a factor 2 while the box shrinks
+  reach = maxrad_all + 2.0 * side + neighbor->skin;
 
   if (comm->cutghostuser < reach) {
     comm->cutghostuser = reach;

@@ -280,8 +280,8 @@ void PairGranularRognon::update_pair_flags()
     for (int j = i; j <= n; j++) {
       if (!setflag[i][j]) continue;
       Param &p = param[i][j];
-      if (p.cohesion && (p.fc > 0.0)) any_cohesion = 1;
-      if (p.cohesion && (p.fc > 0.0) && (p.range > 0.0)) any_range = 1;
+      if (p.attracts()) any_cohesion = 1;
+      if (p.attracts_across_gap()) any_range = 1;
       if (p.tangential) any_tangential = 1;
     }
   }
@@ -420,7 +420,7 @@ double PairGranularRognon::init_one(int i, int j)
   p.fn0_shift = (fncrit_mode == FNCRIT_SHIFTED) ? 2.0 * p.fc : 0.0;
   param[j][i] = p;
 
-  double reach = (p.cohesion && (p.fc > 0.0)) ? p.range : 0.0;
+  double reach = p.attracts() ? p.range : 0.0;
   double cut = maxrad[i] + maxrad[j];
   if ((maxrad[i] == 0.0) || (maxrad[j] == 0.0)) {
     // a type without atoms: any finite cutoff will do, use the largest diameter
@@ -470,16 +470,14 @@ void PairGranularRognon::check_timestep()
       const double vrel = 2.0 * vmax_all;
       double overlap = pow(1.25 * meff * vrel * vrel / (p.kn * sqrt(reff)), 0.4);
       overlap_ratio = MAX(overlap_ratio, overlap / MIN(maxrad[i], maxrad[j]));
-      if (p.cohesion && (p.fc > 0.0))
-        overlap = MAX(overlap, rognon_equilibrium_overlap(p.kn, reff, p.fc));
+      if (p.attracts()) overlap = MAX(overlap, rognon_equilibrium_overlap(p.kn, reff, p.fc));
       double t = BIG;
       if (overlap > 0.0) {
         const double a = sqrt(reff * overlap);
         t = MY_PI * sqrt(meff / (1.5 * p.kn * a));
         if (p.eta_n0 > 0.0) t = MIN(t, STEPS_PER_CONTACT / (p.eta_n0 * a));
       }
-      if (p.cohesion && (p.fc > 0.0) && (p.range > 0.0))
-        t = MIN(t, MY_PI * sqrt(meff * p.range / p.fc));
+      if (p.attracts_across_gap()) t = MIN(t, MY_PI * sqrt(meff * p.range / p.fc));
       if (t < tmin) {
         tmin = t;
         imin = i;
@@ -911,11 +909,10 @@ double PairGranularRognon::single(int i, int j, int itype, int jtype, double rsq
   const double r = sqrt(rsq);
   const double delta = radsum - r;
   const Param &p = param[itype][jtype];
-  const bool cohesive = p.cohesion && (p.fc > 0.0);
   svector[4] = delta;
 
   if (delta <= 0.0) {
-    if (!cohesive || (delta <= -p.range)) return 0.0;
+    if (!p.attracts() || (delta <= -p.range)) return 0.0;
     fforce = rognon_gap_force(p.fc, p.range, delta) / r;
     return rognon_gap_energy(p.fc, p.range, delta);
   }
@@ -946,8 +943,7 @@ double PairGranularRognon::single(int i, int j, int itype, int jtype, double rsq
     svector[3] = sqrt(dot3(svector, svector));
   }
 
-  return cohesive ? rognon_contact_energy(p.kn, a, delta, p.fc, p.range)
-                  : rognon_contact_energy(p.kn, a, delta, 0.0, 0.0);
+  return rognon_contact_energy(p.kn, a, delta, p.fc, p.range);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -51,6 +51,9 @@ class PairGranularRognon : public Pair {
     double fn0_shift;    // added to the net normal force for the Coulomb limit
     int cohesion;        // 1 if "cohesion" was given
     int tangential;      // 1 if "tangential" was given
+
+    bool attracts() const { return cohesion && (fc > 0.0); }
+    bool attracts_across_gap() const { return attracts() && (range > 0.0); }
   };
 
  protected:
