@@ -28,10 +28,11 @@ namespace GcTest {
 // a LAMMPS instance that is deleted with the object
 class Lammps {
  public:
-  explicit Lammps(MPI_Comm comm = MPI_COMM_WORLD)
+  // screen: file for the screen output, "none" for none
+  explicit Lammps(MPI_Comm comm = MPI_COMM_WORLD, const std::string &screen = "none")
   {
-    LAMMPS_NS::LAMMPS::argv args = {"gc_test", "-log",    "none", "-echo",
-                                    "none",    "-screen", "none", "-nocite"};
+    LAMMPS_NS::LAMMPS::argv args = {"gc_test", "-log",    "none",         "-echo",
+                                    "none",    "-screen", screen.c_str(), "-nocite"};
     lmp = std::make_unique<LAMMPS_NS::LAMMPS>(args, comm);
   }
 

@@ -461,14 +461,9 @@ static std::string screen_output_of(const std::string &commands, std::vector<dou
 {
   const std::string screen = fmt::format("screen_np{}.txt", GcTest::comm_size());
   {
-    LAMMPS_NS::LAMMPS::argv args = {"gc_test", "-log",    "none",         "-echo",
-                                    "none",    "-screen", screen.c_str(), "-nocite"};
-    LAMMPS_NS::LAMMPS lmp(args, MPI_COMM_WORLD);
-    std::istringstream lines(commands);
-    std::string line;
-    while (std::getline(lines, line)) lmp.input->one(line);
-    forces.resize(3 * lmp.atom->natoms);
-    lammps_gather_atoms(&lmp, "f", 1, 3, forces.data());
+    Lammps lmp(MPI_COMM_WORLD, screen);
+    lmp.commands(commands);
+    forces = lmp.gather("f");
   }
   std::string text;
   if (GcTest::comm_rank() == 0) {
