@@ -91,3 +91,44 @@ foreach(yaml ${GC_YAML_TESTS})
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "${GC_TEST_ENVIRONMENT}")
 endforeach()
+
+# The examples as smoke tests (short runs: they reach their last line), the
+# main job with a check of its outputs, and the analysis tools' own tests.
+find_program(GC_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+set(GC_EXAMPLES ${PROJECT_SOURCE_DIR}/examples)
+function(add_example_test name nprocs input pass_regex)
+  set(test_name Example:${name}_np${nprocs})
+  set(folder ${CMAKE_CURRENT_BINARY_DIR}/examples/${name}_np${nprocs})
+  file(MAKE_DIRECTORY ${folder})
+  add_test(NAME ${test_name}
+    COMMAND ${MPIEXEC_EXECUTABLE} -np ${nprocs} ${LAMMPS_BINARY_DIR}/lmp -in ${input}
+      -log none ${ARGN}
+    WORKING_DIRECTORY ${folder})
+  set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "${GC_TEST_ENVIRONMENT}"
+    PROCESSORS ${nprocs} PASS_REGULAR_EXPRESSION "${pass_regex}" FAIL_REGULAR_EXPRESSION "ERROR")
+endfunction()
+
+set(GC_SETTLE_SHORT -var potentials ${PROJECT_SOURCE_DIR}/potentials -var n 300 -var tau 30
+  -var hold 20 -var nthermo 500)
+foreach(model 1 2 3 4)
+  add_example_test(settling_model${model} 2 ${GC_EXAMPLES}/settling/in.settle
+    "settled: model ${model} n 300 tau_ramp 30 phi = 0[.][1-7]" -var model ${model}
+    ${GC_SETTLE_SHORT})
+endforeach()
+add_example_test(settling_model4 1 ${GC_EXAMPLES}/settling/in.settle
+  "settled: model 4 n 300 tau_ramp 30 phi = 0[.][1-7]" ${GC_SETTLE_SHORT})
+add_example_test(settling_model4 4 ${GC_EXAMPLES}/settling/in.settle
+  "settled: model 4 n 300 tau_ramp 30 phi = 0[.][1-7]" ${GC_SETTLE_SHORT})
+add_example_test(aggregation 2 ${GC_EXAMPLES}/aggregation/in.aggregation
+  "Total wall time" -var n 300 -var steps 2000)
+
+set(GC_MAIN_JOB ${CMAKE_CURRENT_BINARY_DIR}/main_job)
+add_test(NAME MainJob:run COMMAND ${PROJECT_SOURCE_DIR}/bin/settle -var n 400 -var tau 100
+  -var hold 50)
+set_tests_properties(MainJob:run PROPERTIES PROCESSORS 2 FIXTURES_SETUP main_job
+  ENVIRONMENT "${GC_TEST_ENVIRONMENT};OUT=${GC_MAIN_JOB};LMP=${LAMMPS_BINARY_DIR}/lmp")
+add_test(NAME MainJob:outputs COMMAND ${GC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_main_job.py
+  ${GC_MAIN_JOB})
+set_tests_properties(MainJob:outputs PROPERTIES FIXTURES_REQUIRED main_job)
+
+add_test(NAME Tools COMMAND ${GC_PYTHON} ${PROJECT_SOURCE_DIR}/tools/test_tools.py)

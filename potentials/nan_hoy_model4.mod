@@ -1,0 +1,22 @@
+# Nan & Hoy model 4: Hertz + viscoelastic damping, Rognon cohesion and
+# sliding, rolling and twisting friction (mu = 0.5 each).  Paper: phi_settled
+# falls with the ramp time, 0.135 + 0.300 / (1 + 0.098 ln(1 + tau_ramp/2.2e4)).
+# Include after the atoms exist:  include ${potentials}/nan_hoy_model4.mod
+# Overrides: gc_kn, gc_damp, gc_Fc, gc_D, gc_kt, gc_xgt, gc_mu, gc_kr, gc_gr, gc_mur
+# (gc_mu: sliding and twisting; gc_mur: rolling, default gc_mu).
+variable        gc_kn    index 1000.0
+variable        gc_damp  index 200.0
+variable        gc_Fc    index 0.003
+variable        gc_D     index 0.01
+variable        gc_kt    index 285.7
+variable        gc_xgt   index 0.5
+variable        gc_mu    index 0.5
+variable        gc_kr    index ${gc_kt}
+variable        gc_gr    index 0.5
+variable        gc_mur   index ${gc_mu}
+
+pair_style      granular/rognon
+pair_coeff      * * kn ${gc_kn} damp ${gc_damp} cohesion ${gc_Fc} ${gc_D} &
+                tangential ${gc_kt} ${gc_xgt} ${gc_mu}
+fix             gc_roll all friction/rolling ${gc_kr} ${gc_gr} ${gc_mur}
+fix             gc_twist all friction/twisting marshall

@@ -1,0 +1,165 @@
+"""Read the outputs of examples/settling and fit the settling law.
+
+The settling example writes a table (``settle.dat``): a first comment line
+with the run's settings as key-value pairs, a comment line naming the
+columns, then one row per output step.  Its last step writes the void labels
+of the settled packing with ``dump grid`` (``settle.voids.grid``).
+"""
+
+import math
+import pathlib
+
+import numpy as np
+
+COLUMNS = ("time", "phi", "P_target", "P", "f_v", "N_dv", "N_structural", "largest")
+
+# Nan & Hoy's fit of model 4 (DESIGN.md section 1)
+PAPER_MODEL4 = {"phi_inf": 0.135, "A": 0.300, "B": 0.098, "tau_slow": 2.2e4}
+
+
+class Table:
+    """One run's output table: ``meta`` (settings) and one array per column."""
+
+    def __init__(self, meta, columns, path=None):
+        self.meta = meta
+        self.columns = columns
+        self.path = path
+
+    def __getitem__(self, name):
+        return self.columns[name]
+
+    def __len__(self):
+        return len(self.columns["time"])
+
+    @property
+    def tau_ramp(self):
+        return float(self.meta["tau_ramp"])
+
+    @property
+    def model(self):
+        return int(self.meta["model"])
+
+    def settled(self):
+        """The last row as a dict: phi_settled = phi(tau_ramp + hold)."""
+        return {name: float(values[-1]) for name, values in self.columns.items()}
+
+    def complete(self):
+        """True when the table reaches tau_ramp + hold."""
+        end = self.tau_ramp + float(self.meta["hold"])
+        return len(self) > 0 and self["time"][-1] >= end * (1.0 - 1e-9)
+
+
+def parse_settings(line):
+    """'# model 4 n 1000 tau_ramp 100' -> {'model': '4', 'n': '1000', ...}"""
+    words = line.lstrip("#").split()
+    if len(words) % 2:
+        raise ValueError(f"settings line has an odd number of words: {line!r}")
+    return dict(zip(words[0::2], words[1::2]))
+
+
+def read_table(path):
+    """Read a settle.dat table; a partly written last row is ignored."""
+    with open(path, encoding="utf-8") as handle:
+        lines = handle.read().splitlines()
+    if len(lines) < 2 or not lines[0].startswith("#") or not lines[1].startswith("#"):
+        raise ValueError(f"{path}: not a settling table (two comment lines expected)")
+    meta = parse_settings(lines[0])
+    names = lines[1].lstrip("#").split()
+    if tuple(names) != COLUMNS:
+        raise ValueError(f"{path}: columns {names}, expected {list(COLUMNS)}")
+    rows = []
+    for line in lines[2:]:
+        words = line.split()
+        if len(words) == len(COLUMNS):
+            rows.append([float(word) for word in words])
+    data = np.array(rows, dtype=float).reshape(-1, len(COLUMNS))
+    return Table(meta, {name: data[:, k] for k, name in enumerate(COLUMNS)}, pathlib.Path(path))
+
+
+def read_grid(path):
+    """Read a 'dump grid' file of one per-subcell value.
+
+    Returns (box, labels): box as [[lo, hi]] * 3 and labels as an integer
+    array indexed [iz, iy, ix] (the dump lists subcells with x fastest).
+    Only the last snapshot of the file is returned.
+    """
+    with open(path, encoding="utf-8") as handle:
+        lines = handle.read().splitlines()
+    starts = [k for k, line in enumerate(lines) if line.startswith("ITEM: TIMESTEP")]
+    if not starts:
+        raise ValueError(f"{path}: no 'ITEM: TIMESTEP' found")
+    block = lines[starts[-1]:]
+    box = size = first = None
+    for k, line in enumerate(block):
+        if line.startswith("ITEM: BOX BOUNDS"):
+            box = [[float(v) for v in block[k + d].split()[:2]] for d in (1, 2, 3)]
+        elif line.startswith("ITEM: GRID SIZE"):
+            size = [int(v) for v in block[k + 1].split()]
+        elif line.startswith("ITEM: GRID CELLS"):
+            first = k + 1
+            break
+    if box is None or size is None or first is None:
+        raise ValueError(f"{path}: box, grid size or cells missing")
+    count = size[0] * size[1] * size[2]
+    values = np.array([int(float(v)) for v in block[first:first + count]], dtype=np.int64)
+    if len(values) != count:
+        raise ValueError(f"{path}: {len(values)} cells, grid size says {count}")
+    return box, values.reshape(size[2], size[1], size[0])
+
+
+def void_sizes(labels):
+    """{label: number of subcells} of every void in a label grid."""
+    found, counts = np.unique(labels[labels >= 0], return_counts=True)
+    return dict(zip(found.tolist(), counts.tolist()))
+
+
+def settling_law(tau, phi_inf, amplitude, b, tau_slow):
+    """phi_settled(tau) = phi_inf + A / (1 + B ln(1 + tau / tau_slow))"""
+    return phi_inf + amplitude / (1.0 + b * np.log1p(np.asarray(tau, dtype=float) / tau_slow))
+
+
+def fit_settling(tau, phi, phi_inf=None, sigma=None):
+    """Fit the settling law to phi_settled(tau_ramp).
+
+    phi_inf=None fits it too; a number holds it fixed (the paper: 0.135).
+    sigma: standard errors of phi (then the uncertainties are absolute;
+    otherwise they are scaled by the scatter of the residuals).  tau_slow is
+    fitted as log10(tau_slow) so that decades weigh alike.  Returns a dict of
+    values and of standard errors (key + '_err'), the residual rms and the
+    number of points; errors are inf where the data do not determine a value.
+    """
+    from scipy.optimize import curve_fit
+
+    tau = np.asarray(tau, dtype=float)
+    phi = np.asarray(phi, dtype=float)
+    free_inf = phi_inf is None
+    needed = 4 if free_inf else 3
+    if len(tau) < needed:
+        raise ValueError(f"the fit needs at least {needed} points, got {len(tau)}")
+
+    def law(t, *p):
+        inf = p[0] if free_inf else phi_inf
+        a, b, log_slow = p[-3:]
+        return settling_law(t, inf, a, b, 10.0**log_slow)
+
+    start = [max(phi.max() - (phi.min() - 0.05 if free_inf else phi_inf), 1e-3),
+             0.1, math.log10(np.median(tau))]
+    lower, upper = [0.0, 0.0, -3.0], [2.0, 1e3, 12.0]
+    if free_inf:
+        start = [max(phi.min() - 0.05, 0.0)] + start
+        lower, upper = [0.0] + lower, [1.0] + upper
+    params, cov = curve_fit(law, tau, phi, p0=start, bounds=(lower, upper), sigma=sigma,
+                            absolute_sigma=sigma is not None, maxfev=20000)
+    errors = np.sqrt(np.clip(np.diag(cov), 0.0, np.inf))
+    errors[~np.isfinite(errors)] = np.inf
+    names = (["phi_inf"] if free_inf else []) + ["A", "B", "log10_tau_slow"]
+    result = {name: float(v) for name, v in zip(names, params)}
+    result.update({name + "_err": float(e) for name, e in zip(names, errors)})
+    if not free_inf:
+        result["phi_inf"], result["phi_inf_err"] = float(phi_inf), 0.0
+    result["tau_slow"] = 10.0**result["log10_tau_slow"]
+    result["tau_slow_err"] = result["tau_slow"] * math.log(10.0) * result["log10_tau_slow_err"]
+    residual = phi - law(tau, *params)
+    result["rms"] = float(np.sqrt(np.mean(residual**2)))
+    result["points"] = len(tau)
+    return result

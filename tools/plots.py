@@ -1,0 +1,245 @@
+#!/usr/bin/python3
+"""Figures of settling runs (PNG files), after Nan & Hoy's Figs. 1-3.
+
+  tools/plots.py run settle.dat [--grid settle.voids.grid] [--out DIR]
+      settling.png: phi, target and measured pressure, f_v and N_dv against t;
+      voids.png: the structural voids of the grid file, coloured by label.
+  tools/plots.py sweep build/sweep [--out DIR]
+      fig1a_phi_t.png, fig1b_phi_t_tau.png: phi(t) and phi(t / tau_ramp);
+      fig1c_phi_settled.png and fit.txt: phi_settled(tau_ramp) with the fit
+      phi_inf + A / (1 + B ln(1 + tau / tau_slow)), phi_inf = 0.135 and free;
+      fig2_voids_phi.png: f_v and N_dv against phi during settling;
+      fig3_voids.png: the structural voids of the slowest model-4 run.
+"""
+
+import argparse
+import pathlib
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import gc_analysis  # noqa: E402
+import sweep  # noqa: E402
+
+MODEL_COLOURS = {1: "tab:blue", 2: "tab:green", 3: "tab:orange", 4: "tab:red"}
+
+
+def plot_run(table, path):
+    """phi, pressure, f_v and N_dv of one run against time."""
+    figure, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(6.4, 6.4))
+    t = table["time"]
+    top.plot(t, table["phi"], color="black", label=r"$\phi$")
+    top.set_ylabel(r"$\phi$")
+    pressure = top.twinx()
+    pressure.plot(t, table["P_target"], color="tab:blue", ls="--", label="target")
+    pressure.plot(t, table["P"], color="tab:blue", alpha=0.6, label="measured")
+    pressure.set_ylabel("pressure", color="tab:blue")
+    pressure.legend(loc="lower right")
+    bottom.plot(t, table["f_v"], color="tab:red")
+    bottom.set_ylabel(r"$f_v$", color="tab:red")
+    bottom.set_yscale("symlog", linthresh=1e-3)
+    count = bottom.twinx()
+    count.plot(t, table["N_dv"], color="tab:purple", label=r"$N_{dv}$")
+    count.plot(t, table["N_structural"], color="tab:purple", ls="--", label="structural")
+    count.set_ylabel("voids", color="tab:purple")
+    count.legend(loc="upper right")
+    bottom.set_xlabel("t")
+    meta = table.meta
+    top.set_title(f"model {meta['model']}, N = {meta['n']}, "
+                  rf"$\tau_{{ramp}}$ = {float(meta['tau_ramp']):g}")
+    figure.tight_layout()
+    figure.savefig(path, dpi=120)
+    plt.close(figure)
+
+
+def plot_voids(grid_path, path, threshold=10):
+    """3D picture of the voids with >= threshold subcells (all voids if none)."""
+    box, labels = gc_analysis.read_grid(grid_path)
+    sizes = gc_analysis.void_sizes(labels)
+    shown = [label for label, size in sizes.items() if size >= threshold]
+    title = f"{len(shown)} structural voids (>= {threshold} subcells)"
+    if not shown:
+        shown = list(sizes)
+        title = f"no structural voids; all {len(shown)} voids shown"
+    filled = np.isin(labels, shown).transpose(2, 1, 0)  # [ix, iy, iz] for voxels
+    colours = np.empty(filled.shape + (4,))
+    palette = plt.get_cmap("tab20")
+    for k, label in enumerate(sorted(shown)):
+        colours[labels.transpose(2, 1, 0) == label] = palette(k % 20)
+    figure = plt.figure(figsize=(6.4, 6.4))
+    axes = figure.add_subplot(projection="3d")
+    if filled.any():
+        axes.voxels(filled, facecolors=colours, edgecolor=(0, 0, 0, 0.2), linewidth=0.2)
+    axes.set_xlim(0, labels.shape[2])
+    axes.set_ylim(0, labels.shape[1])
+    axes.set_zlim(0, labels.shape[0])
+    axes.set_xlabel("x (subcells)")
+    axes.set_ylabel("y")
+    axes.set_zlabel("z")
+    axes.set_title(title)
+    figure.tight_layout()
+    figure.savefig(path, dpi=120)
+    plt.close(figure)
+    return len(shown)
+
+
+def sweep_tables(folder):
+    """{(model, tau, seed): Table} of the complete runs of a sweep folder."""
+    tables = {}
+    for path in sorted(pathlib.Path(folder).glob("model*_tau*_seed*/settle.dat")):
+        table = gc_analysis.read_table(path)
+        if table.complete():
+            tables[(table.model, table.tau_ramp, int(table.meta["seed"]))] = table
+    return tables
+
+
+def plot_phi_t(tables, path, scaled):
+    figure, axes = plt.subplots(figsize=(6.4, 4.8))
+    taus = sorted({key[1] for key in tables})
+    for (model, tau, _), table in sorted(tables.items()):
+        shade = 0.35 + 0.65 * (taus.index(tau) + 1) / len(taus)
+        t = table["time"] / tau if scaled else table["time"]
+        axes.plot(t, table["phi"], color=MODEL_COLOURS[model], alpha=shade, lw=1)
+    for model in sorted({key[0] for key in tables}):
+        axes.plot([], [], color=MODEL_COLOURS[model], label=f"model {model}")
+    axes.set_xscale("log")
+    axes.set_xlabel(r"$t / \tau_{ramp}$" if scaled else "t")
+    axes.set_ylabel(r"$\phi$")
+    axes.set_title("darker: slower ramp")
+    axes.legend()
+    figure.tight_layout()
+    figure.savefig(path, dpi=120)
+    plt.close(figure)
+
+
+def settled_by_tau(rows, model):
+    """tau values, mean phi_settled and its standard error over seeds."""
+    taus = sorted({r["tau_ramp"] for r in rows if r["model"] == model})
+    means, errors = [], []
+    for tau in taus:
+        phis = [r["phi_settled"] for r in rows if r["model"] == model and r["tau_ramp"] == tau]
+        means.append(np.mean(phis))
+        errors.append(np.std(phis, ddof=1) / np.sqrt(len(phis)) if len(phis) > 1 else np.nan)
+    return np.array(taus), np.array(means), np.array(errors)
+
+
+def fit_report(label, fit):
+    return (f"{label}: phi_inf = {fit['phi_inf']:.4f} +- {fit['phi_inf_err']:.2g}, "
+            f"A = {fit['A']:.4f} +- {fit['A_err']:.2g}, B = {fit['B']:.4g} +- {fit['B_err']:.2g}, "
+            f"tau_slow = {fit['tau_slow']:.4g} +- {fit['tau_slow_err']:.2g} "
+            f"(rms {fit['rms']:.2g}, {fit['points']} points)")
+
+
+def plot_settled(rows, path, report_path):
+    figure, axes = plt.subplots(figsize=(6.4, 4.8))
+    lines = []
+    grid = None
+    for model in sorted({int(r["model"]) for r in rows}):
+        taus, phis, errors = settled_by_tau(rows, model)
+        axes.errorbar(taus, phis, yerr=np.nan_to_num(errors), fmt="o", capsize=3,
+                      color=MODEL_COLOURS[model], label=f"model {model}")
+        lines.append(f"model {model}: " + ", ".join(
+            f"tau {t:g}: {p:.4f}" for t, p in zip(taus, phis)))
+        if model != 4:
+            continue
+        grid = np.geomspace(taus.min(), taus.max(), 200)
+        sigma = errors if np.all(np.isfinite(errors)) and np.all(errors > 0) else None
+        for phi_inf, style in ((gc_analysis.PAPER_MODEL4["phi_inf"], "-"), (None, "--")):
+            label = "fit, phi_inf free" if phi_inf is None else f"fit, phi_inf = {phi_inf}"
+            try:
+                fit = gc_analysis.fit_settling(taus, phis, phi_inf=phi_inf, sigma=sigma)
+            except (ValueError, RuntimeError) as error:
+                lines.append(f"{label}: not fitted ({error})")
+                continue
+            lines.append(fit_report(label, fit))
+            axes.plot(grid, gc_analysis.settling_law(grid, fit["phi_inf"], fit["A"], fit["B"],
+                                                     fit["tau_slow"]),
+                      color=MODEL_COLOURS[4], ls=style, label=label)
+    if grid is not None:
+        paper = gc_analysis.PAPER_MODEL4
+        axes.plot(grid, gc_analysis.settling_law(grid, paper["phi_inf"], paper["A"], paper["B"],
+                                                 paper["tau_slow"]),
+                  color="grey", ls=":", label="Nan & Hoy, model 4")
+    axes.set_xscale("log")
+    axes.set_xlabel(r"$\tau_{ramp}$")
+    axes.set_ylabel(r"$\phi_{settled}$")
+    axes.legend(fontsize="small")
+    figure.tight_layout()
+    figure.savefig(path, dpi=120)
+    plt.close(figure)
+    report_path.write_text("\n".join(lines) + "\n")
+    return lines
+
+
+def plot_voids_phi(tables, path):
+    figure, (left, right) = plt.subplots(1, 2, figsize=(9.6, 4.2))
+    for (model, tau, _), table in sorted(tables.items()):
+        if model != 4:
+            continue
+        left.plot(table["phi"], table["f_v"], lw=1, label=rf"$\tau$ = {tau:g}")
+        right.plot(table["phi"], table["N_dv"], lw=1, label=rf"$\tau$ = {tau:g}")
+    for axes, name in ((left, r"$f_v$"), (right, r"$N_{dv}$")):
+        axes.set_xlabel(r"$\phi$")
+        axes.set_ylabel(name)
+        axes.set_yscale("log")
+        axes.legend(fontsize="small")
+    left.set_title("model 4")
+    figure.tight_layout()
+    figure.savefig(path, dpi=120)
+    plt.close(figure)
+
+
+def plot_sweep(folder, out):
+    tables = sweep_tables(folder)
+    if not tables:
+        raise SystemExit(f"plots: no complete runs in {folder}")
+    plot_phi_t(tables, out / "fig1a_phi_t.png", scaled=False)
+    plot_phi_t(tables, out / "fig1b_phi_t_tau.png", scaled=True)
+    rows = sweep.read_results(pathlib.Path(folder) / "results.tsv")
+    for line in plot_settled(rows, out / "fig1c_phi_settled.png", out / "fit.txt"):
+        print(line)
+    plot_voids_phi(tables, out / "fig2_voids_phi.png")
+    slowest = [key for key in tables if key[0] == 4]
+    if slowest:
+        key = max(slowest, key=lambda k: k[1])
+        grid = tables[key].path.parent / "settle.voids.grid"
+        if grid.exists():
+            plot_voids(grid, out / "fig3_voids.png")
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    commands = parser.add_subparsers(dest="command", required=True)
+    one = commands.add_parser("run", help="figures of one run")
+    one.add_argument("table", type=pathlib.Path)
+    one.add_argument("--grid", type=pathlib.Path)
+    one.add_argument("--threshold", type=int, default=10, help="structural void size")
+    one.add_argument("--out", type=pathlib.Path, default=pathlib.Path("."))
+    many = commands.add_parser("sweep", help="figures of a sweep folder (tools/sweep.py)")
+    many.add_argument("folder", type=pathlib.Path)
+    many.add_argument("--out", type=pathlib.Path)
+    args = parser.parse_args(argv)
+    if args.command == "run":
+        args.out.mkdir(parents=True, exist_ok=True)
+        plot_run(gc_analysis.read_table(args.table), args.out / "settling.png")
+        written = ["settling.png"]
+        if args.grid:
+            plot_voids(args.grid, args.out / "voids.png", args.threshold)
+            written.append("voids.png")
+    else:
+        args.out = args.out or args.folder
+        args.out.mkdir(parents=True, exist_ok=True)
+        plot_sweep(args.folder, args.out)
+        written = sorted(p.name for p in args.out.glob("fig*.png"))
+    print(f"plots: wrote {', '.join(written)} in {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,182 @@
+#!/usr/bin/python3
+"""Run examples/settling for models x tau_ramp values x seeds; one table.
+
+Every run has its own folder OUT/model<M>_tau<T>_seed<S>/ (log.settle,
+settle.dat, settle.voids.grid).  Runs go --jobs at a time, each on --np MPI
+ranks.  A run whose table reaches tau_ramp + hold is not run again, so an
+interrupted sweep resumes where it stopped (unfinished runs start over).
+Progress is printed every --every seconds; the results are written to
+OUT/results.tsv.
+
+  tools/sweep.py --models 1 2 3 4 --tau 100 1000 10000 --n 2000 --jobs 2
+"""
+
+import argparse
+import os
+import pathlib
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import gc_analysis  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+RESULT_COLUMNS = ("model", "tau_ramp", "seed", "n", "hold", "phi_settled", "f_v", "N_dv",
+                  "N_structural", "largest", "wall_s")
+
+
+def run_name(model, tau, seed):
+    return f"model{model}_tau{tau:g}_seed{seed}".replace("+", "")
+
+
+class Run:
+    """One settling run of the sweep."""
+
+    def __init__(self, args, model, tau, seed):
+        self.model, self.tau, self.seed = model, tau, seed
+        self.folder = args.out / run_name(model, tau, seed)
+        self.table_path = self.folder / "settle.dat"
+        self.hold = args.hold
+        self.process = None
+        self.started = None
+        self.command = []
+        if args.np > 1:
+            self.command += ["mpirun", "-np", str(args.np), "--oversubscribe"]
+        self.command += [str(args.lmp), "-in", str(ROOT / "examples/settling/in.settle"),
+                         "-log", "log.settle", "-screen", "none",
+                         "-var", "potentials", str(ROOT / "potentials"),
+                         "-var", "model", str(model), "-var", "tau", f"{tau:g}",
+                         "-var", "seed", str(seed), "-var", "n", str(args.n),
+                         "-var", "hold", f"{args.hold:g}", "-var", "dt", f"{args.dt:g}"]
+        for name, value in args.var:
+            self.command += ["-var", name, value]
+
+    def table(self):
+        try:
+            return gc_analysis.read_table(self.table_path)
+        except (OSError, ValueError):
+            return None
+
+    def done(self):
+        table = self.table()
+        return table is not None and table.complete()
+
+    def start(self):
+        self.folder.mkdir(parents=True, exist_ok=True)
+        self.table_path.unlink(missing_ok=True)
+        env = dict(os.environ)
+        if os.geteuid() == 0:
+            env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+        self.started = time.time()
+        self.process = subprocess.Popen(self.command, cwd=self.folder, env=env,
+                                        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+
+    def progress(self):
+        """Fraction of tau_ramp + hold simulated so far."""
+        table = self.table()
+        if table is None or len(table) == 0:
+            return 0.0
+        return min(1.0, table["time"][-1] / (self.tau + self.hold))
+
+    def finish(self):
+        """Wait for the process; True when it ran to the end."""
+        _, stderr = self.process.communicate()
+        wall = time.time() - self.started
+        (self.folder / "wall_s").write_text(f"{wall:.1f}\n")
+        if self.process.returncode != 0 or not self.done():
+            sys.stderr.write(f"sweep: {self.folder.name} failed (exit {self.process.returncode}); "
+                             f"see {self.folder / 'log.settle'}\n{stderr.decode(errors='replace')}")
+            return False
+        return True
+
+    def result(self):
+        settled = self.table().settled()
+        wall = self.folder / "wall_s"
+        return {"model": self.model, "tau_ramp": self.tau, "seed": self.seed,
+                "n": int(self.table().meta["n"]), "hold": self.hold,
+                "phi_settled": settled["phi"], "f_v": settled["f_v"], "N_dv": settled["N_dv"],
+                "N_structural": settled["N_structural"], "largest": settled["largest"],
+                "wall_s": float(wall.read_text()) if wall.exists() else float("nan")}
+
+
+def write_results(path, runs):
+    rows = [run.result() for run in runs if run.done()]
+    with open(path, "w", encoding="utf-8") as handle:
+        handle.write("\t".join(RESULT_COLUMNS) + "\n")
+        for row in sorted(rows, key=lambda r: (r["model"], r["tau_ramp"], r["seed"])):
+            handle.write("\t".join(f"{row[c]:g}" for c in RESULT_COLUMNS) + "\n")
+    return rows
+
+
+def read_results(path):
+    """results.tsv -> list of dicts of floats."""
+    with open(path, encoding="utf-8") as handle:
+        header = handle.readline().split()
+        return [dict(zip(header, map(float, line.split()))) for line in handle if line.strip()]
+
+
+def parse_args(argv):
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--models", type=int, nargs="+", default=[1, 2, 3, 4],
+                        choices=[1, 2, 3, 4])
+    parser.add_argument("--tau", type=float, nargs="+", default=[100.0, 1000.0],
+                        help="tau_ramp values")
+    parser.add_argument("--seeds", type=int, nargs="+", default=[2231])
+    parser.add_argument("--n", type=int, default=2000, help="grains per run")
+    parser.add_argument("--hold", type=float, default=1000.0, help="hold after the ramp")
+    parser.add_argument("--dt", type=float, default=0.01)
+    parser.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
+                        help="further -var for in.settle (e.g. gc_Fc 0.02); repeatable")
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
+                        help="runs at the same time")
+    parser.add_argument("--np", type=int, default=1, help="MPI ranks per run")
+    parser.add_argument("--lmp", type=pathlib.Path, default=ROOT / "bin/lmp")
+    parser.add_argument("--out", type=pathlib.Path, default=ROOT / "build/sweep")
+    parser.add_argument("--every", type=float, default=30.0, help="seconds between progress lines")
+    args = parser.parse_args(argv)
+    if args.jobs < 1 or args.np < 1 or args.n < 2 or args.hold < 0 or args.dt <= 0:
+        parser.error("--jobs, --np, --n, --hold and --dt must be positive")
+    if any(tau <= 0 for tau in args.tau):
+        parser.error("--tau values must be positive")
+    args.out = args.out.resolve()
+    return args
+
+
+def main(argv=None):
+    args = parse_args(argv)
+    runs = [Run(args, m, t, s) for m in args.models for t in args.tau for s in args.seeds]
+    todo = [run for run in runs if not run.done()]
+    print(f"sweep: {len(runs)} runs, {len(runs) - len(todo)} done already, in {args.out}",
+          flush=True)
+    # longest runs first, so that the last job to finish is a short one
+    todo.sort(key=lambda run: -run.tau)
+    active, failed, last_report = [], 0, time.time()
+    while todo or active:
+        while todo and len(active) < args.jobs:
+            run = todo.pop(0)
+            run.start()
+            active.append(run)
+        time.sleep(0.5)
+        for run in [r for r in active if r.process.poll() is not None]:
+            active.remove(run)
+            failed += not run.finish()
+            if run.done():
+                settled = run.table().settled()
+                print(f"sweep: finished {run.folder.name}: phi {settled['phi']:.4f} "
+                      f"f_v {settled['f_v']:.4f} N_dv {settled['N_dv']:g} "
+                      f"structural {settled['N_structural']:g}", flush=True)
+            write_results(args.out / "results.tsv", runs)
+        if active and time.time() - last_report >= args.every:
+            last_report = time.time()
+            print("sweep: running " + ", ".join(f"{r.folder.name} {100 * r.progress():.0f}%"
+                                                for r in active) + f"; {len(todo)} waiting",
+                  flush=True)
+    rows = write_results(args.out / "results.tsv", runs)
+    print(f"sweep: {len(rows)} of {len(runs)} runs in {args.out / 'results.tsv'}", flush=True)
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,213 @@
+#!/usr/bin/python3
+"""Tests of the analysis tools on small synthetic outputs (run by ctest)."""
+
+import pathlib
+import stat
+import sys
+import tempfile
+import textwrap
+import unittest
+
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import gc_analysis  # noqa: E402
+import plots  # noqa: E402
+import sweep  # noqa: E402
+
+PAPER = gc_analysis.PAPER_MODEL4
+
+
+def write_table(path, model=4, tau=100.0, hold=50.0, rows=None, phi_end=0.4):
+    """A settle.dat as in.settle writes it; phi rises to phi_end."""
+    times = np.linspace(0.0, tau + hold, 16)
+    phi = 0.05 + (phi_end - 0.05) * np.minimum(1.0, times / tau)
+    lines = [f"# model {model} n 500 tau_ramp {tau:g} hold {hold:g} P_targ 1e-3 seed 1 dt 0.01",
+             "# " + " ".join(gc_analysis.COLUMNS)]
+    for k, t in enumerate(times if rows is None else times[:rows]):
+        target = 1e-3 * min(1.0, t / tau)
+        lines.append(f"{t:g} {phi[k]:.6f} {target:g} {0.98 * target:g} {0.5 / (1 + k):.6f} "
+                     f"{k} {k // 4} {20 - k}")
+    path.write_text("\n".join(lines) + "\n")
+
+
+def write_grid(path, labels):
+    """A 'dump grid' file of one label per subcell (x fastest)."""
+    nz, ny, nx = labels.shape
+    header = textwrap.dedent(f"""\
+        ITEM: TIMESTEP
+        100
+        ITEM: BOX BOUNDS pp pp pp
+        0 {nx * 1.1}
+        0 {ny * 1.1}
+        0 {nz * 1.1}
+        ITEM: DIMENSION
+        3
+        ITEM: GRID SIZE nx ny nz
+        {nx} {ny} {nz}
+        ITEM: GRID CELLS c_v:grid:label
+        """)
+    path.write_text(header + "\n".join(str(v) for v in labels.ravel()) + "\n")
+
+
+class FitTest(unittest.TestCase):
+    def synthetic(self, noise, seed=5):
+        tau = np.geomspace(1e2, 1e6, 9)
+        phi = gc_analysis.settling_law(tau, PAPER["phi_inf"], PAPER["A"], PAPER["B"],
+                                       PAPER["tau_slow"])
+        return tau, phi + np.random.default_rng(seed).normal(0.0, noise, tau.size)
+
+    def test_exact_data_recover_parameters(self):
+        tau, phi = self.synthetic(0.0)
+        for phi_inf in (PAPER["phi_inf"], None):
+            fit = gc_analysis.fit_settling(tau, phi, phi_inf=phi_inf)
+            self.assertAlmostEqual(fit["phi_inf"], PAPER["phi_inf"], delta=1e-4)
+            self.assertAlmostEqual(fit["A"], PAPER["A"], delta=1e-4)
+            self.assertAlmostEqual(fit["B"], PAPER["B"], delta=1e-4)
+            self.assertAlmostEqual(fit["tau_slow"] / PAPER["tau_slow"], 1.0, delta=1e-3)
+            self.assertLess(fit["rms"], 1e-8)
+
+    def test_noisy_data_within_uncertainties(self):
+        noise = 2e-3
+        tau, phi = self.synthetic(noise)
+        fit = gc_analysis.fit_settling(tau, phi, phi_inf=PAPER["phi_inf"],
+                                       sigma=np.full(tau.size, noise))
+        for name in ("A", "B"):
+            self.assertGreater(fit[name + "_err"], 0.0)
+            self.assertLess(abs(fit[name] - PAPER[name]), 4 * fit[name + "_err"], name)
+        self.assertLess(abs(fit["log10_tau_slow"] - np.log10(PAPER["tau_slow"])),
+                        4 * fit["log10_tau_slow_err"])
+        self.assertLess(fit["rms"], 3 * noise)
+
+    def test_too_few_points_is_an_error(self):
+        with self.assertRaisesRegex(ValueError, "at least 4 points"):
+            gc_analysis.fit_settling([1e2, 1e3, 1e4], [0.4, 0.39, 0.38])
+
+
+class ReadTest(unittest.TestCase):
+    def setUp(self):
+        self.folder = tempfile.TemporaryDirectory()
+        self.path = pathlib.Path(self.folder.name)
+
+    def tearDown(self):
+        self.folder.cleanup()
+
+    def test_table(self):
+        write_table(self.path / "settle.dat", tau=100, hold=50)
+        table = gc_analysis.read_table(self.path / "settle.dat")
+        self.assertEqual(table.model, 4)
+        self.assertEqual(len(table), 16)
+        self.assertTrue(table.complete())
+        settled = table.settled()
+        self.assertAlmostEqual(settled["time"], 150.0)
+        self.assertAlmostEqual(settled["phi"], 0.4)
+        self.assertEqual(settled["N_dv"], 15)
+
+    def test_unfinished_table_and_torn_last_row(self):
+        write_table(self.path / "settle.dat", rows=5)
+        with open(self.path / "settle.dat", "a", encoding="utf-8") as handle:
+            handle.write("55.5 0.3")
+        table = gc_analysis.read_table(self.path / "settle.dat")
+        self.assertEqual(len(table), 5)
+        self.assertFalse(table.complete())
+
+    def test_wrong_columns_are_an_error(self):
+        (self.path / "bad.dat").write_text("# model 4\n# time phi\n0 0.05\n")
+        with self.assertRaisesRegex(ValueError, "columns"):
+            gc_analysis.read_table(self.path / "bad.dat")
+
+    def test_grid_and_void_sizes(self):
+        labels = -np.ones((3, 4, 5), dtype=int)
+        labels[0, 0, :3] = 0           # a void of 3 subcells along x
+        labels[2, 3, 4] = 59           # the last subcell: index 4 + 5 * 3 + 20 * 2
+        write_grid(self.path / "v.grid", labels)
+        box, read = gc_analysis.read_grid(self.path / "v.grid")
+        self.assertEqual(read.shape, (3, 4, 5))
+        self.assertAlmostEqual(box[0][1], 5.5)
+        np.testing.assert_array_equal(read, labels)
+        self.assertEqual(gc_analysis.void_sizes(read), {0: 3, 59: 1})
+
+    def test_truncated_grid_is_an_error(self):
+        write_grid(self.path / "v.grid", -np.ones((2, 2, 2), dtype=int))
+        text = (self.path / "v.grid").read_text().splitlines()
+        (self.path / "v.grid").write_text("\n".join(text[:-2]) + "\n")
+        with self.assertRaisesRegex(ValueError, "6 cells"):
+            gc_analysis.read_grid(self.path / "v.grid")
+
+
+class SweepAndPlotsTest(unittest.TestCase):
+    """The sweep driver with a stand-in for LAMMPS, then the figures of it."""
+
+    def setUp(self):
+        self.folder = tempfile.TemporaryDirectory()
+        self.path = pathlib.Path(self.folder.name)
+        # stand-in for lmp: writes the table in.settle would write (phi falls with tau)
+        self.fake = self.path / "fake_lmp"
+        self.fake.write_text(textwrap.dedent(f"""\
+            #!{sys.executable}
+            import sys, pathlib
+            sys.path.insert(0, {str(pathlib.Path(__file__).resolve().parent)!r})
+            import numpy as np, test_tools
+            words = sys.argv[1:]
+            var = {{words[k + 1]: words[k + 2] for k in range(len(words) - 2) if words[k] == "-var"}}
+            tau = float(var["tau"])
+            labels = -np.ones((4, 4, 4), dtype=int)
+            labels[1, 1, 1:] = 21
+            test_tools.write_grid(pathlib.Path("settle.voids.grid"), labels)
+            phi = 0.6 if var["model"] != "4" else 0.45 - 0.01 * np.log10(tau)
+            test_tools.write_table(pathlib.Path("settle.dat"), model=int(var["model"]),
+                                   tau=tau, hold=float(var["hold"]), phi_end=phi)
+            with open("{self.path}/calls", "a") as calls:
+                calls.write(var["model"] + " " + var["tau"] + "\\n")
+            """))
+        self.fake.chmod(self.fake.stat().st_mode | stat.S_IEXEC)
+
+    def tearDown(self):
+        self.folder.cleanup()
+
+    def run_sweep(self, taus):
+        argv = ["--models", "1", "4", "--tau", *taus, "--hold", "50", "--n", "500",
+                "--jobs", "2", "--lmp", str(self.fake), "--out", str(self.path / "sweep"),
+                "--every", "1000"]
+        self.assertEqual(sweep.main(argv), 0)
+        return sweep.read_results(self.path / "sweep/results.tsv")
+
+    def test_sweep_resumes_and_plots(self):
+        rows = self.run_sweep(["100", "1000"])
+        self.assertEqual(len(rows), 4)
+        rows = self.run_sweep(["100", "1000", "1e4", "1e5", "1e6"])
+        self.assertEqual(len(rows), 10)
+        calls = (self.path / "calls").read_text().split("\n")
+        self.assertEqual(len([c for c in calls if c]), 10, "finished runs were run again")
+        model4 = sorted((r["tau_ramp"], r["phi_settled"]) for r in rows if r["model"] == 4)
+        self.assertAlmostEqual(model4[0][1], 0.43, places=5)
+        self.assertAlmostEqual(model4[-1][1], 0.39, places=5)
+
+        out = self.path / "figures"
+        self.assertEqual(plots.main(["sweep", str(self.path / "sweep"), "--out", str(out)]), 0)
+        for name in ("fig1a_phi_t.png", "fig1b_phi_t_tau.png", "fig1c_phi_settled.png",
+                     "fig2_voids_phi.png", "fig3_voids.png"):
+            self.assertGreater((out / name).stat().st_size, 5000, name)
+        report = (out / "fit.txt").read_text()
+        self.assertIn("fit, phi_inf = 0.135: phi_inf = 0.1350", report)
+        self.assertIn("fit, phi_inf free", report)
+        self.assertIn("model 1: tau 100: 0.6000", report)
+
+    def test_plots_of_one_run(self):
+        write_table(self.path / "settle.dat")
+        labels = -np.ones((5, 5, 5), dtype=int)
+        labels[0, 0, :] = 0
+        labels[0, 1:, 0] = 0           # 9 subcells: below the threshold of 10
+        labels[3, 3, 3] = 93
+        write_grid(self.path / "v.grid", labels)
+        self.assertEqual(plots.plot_voids(self.path / "v.grid", self.path / "a.png"), 2)
+        self.assertEqual(plots.plot_voids(self.path / "v.grid", self.path / "b.png", 9), 1)
+        out = self.path / "one"
+        plots.main(["run", str(self.path / "settle.dat"), "--grid", str(self.path / "v.grid"),
+                    "--out", str(out)])
+        self.assertGreater((out / "settling.png").stat().st_size, 5000)
+        self.assertGreater((out / "voids.png").stat().st_size, 5000)
+
+
+if __name__ == "__main__":
+    unittest.main()
