@@ -24,7 +24,7 @@ using GcTest::Lammps;
 
 namespace {
 
-enum { FV, NVC, NC, NDV, NSTRUCT, LARGEST, STRUCT_FRACTION };
+enum { FV, NVC, NC, NDV, NSTRUCT, LARGEST, STRUCT_FRACTION, NPERCOLATING };
 
 std::vector<double> voids_vector(Lammps &lmp, const char *id)
 {
@@ -58,11 +58,14 @@ std::string filled_but(int L, double r, const std::vector<std::array<int, 3>> &h
 
 /* ----------------------------------------------------------------------
    reference: every subcell against every particle image, then a flood fill
+   in unwrapped coordinates: a void percolates when the fill reaches one of
+   its subcells again at another position (a periodic image)
 ------------------------------------------------------------------------- */
 
 struct Reference {
   long nvoid_cells = 0;
   std::vector<long> sizes;    // sorted, largest first
+  long percolating = 0;
 };
 
 Reference reference_voids(const std::vector<double> &x, const std::vector<double> &radius,
@@ -97,34 +100,43 @@ Reference reference_voids(const std::vector<double> &x, const std::vector<double
   }
   Reference ref;
   std::vector<char> seen(ncells, 0);
+  std::vector<std::array<long, 3>> unwrapped(ncells);
   for (long c = 0; c < ncells; c++) {
     if (filled[c]) continue;
     ref.nvoid_cells++;
     if (seen[c]) continue;
     long count = 0;
+    bool percolates = false;
     std::vector<long> stack = {c};
     seen[c] = 1;
+    unwrapped[c] = {c % n[0], (c / n[0]) % n[1], c / (static_cast<long>(n[0]) * n[1])};
     while (!stack.empty()) {
       const long a = stack.back();
       stack.pop_back();
       count++;
-      const int i = a % n[0], j = (a / n[0]) % n[1], k = a / (static_cast<long>(n[0]) * n[1]);
+      const auto u = unwrapped[a];
       for (int dk = -1; dk <= 1; dk++)
         for (int dj = -1; dj <= 1; dj++)
           for (int di = -1; di <= 1; di++) {
             const int nz = (di != 0) + (dj != 0) + (dk != 0);
             if (nz == 0 || (connectivity == 6 && nz > 1)) continue;
-            const long b =
-                ((static_cast<long>((k + dk + n[2]) % n[2]) * n[1] + (j + dj + n[1]) % n[1]) *
-                     n[0] +
-                 (i + di + n[0]) % n[0]);
-            if (!filled[b] && !seen[b]) {
+            const std::array<long, 3> ub = {u[0] + di, u[1] + dj, u[2] + dk};
+            auto wrap = [&](int d) {
+              return ((ub[d] % n[d]) + n[d]) % n[d];
+            };
+            const long b = (wrap(2) * n[1] + wrap(1)) * n[0] + wrap(0);
+            if (filled[b]) continue;
+            if (!seen[b]) {
               seen[b] = 1;
+              unwrapped[b] = ub;
               stack.push_back(b);
+            } else if (unwrapped[b] != ub) {
+              percolates = true;
             }
           }
     }
     ref.sizes.push_back(count);
+    ref.percolating += percolates;
   }
   std::sort(ref.sizes.rbegin(), ref.sizes.rend());
   return ref;
@@ -148,6 +160,7 @@ TEST(VoidsConstructed, EmptyBoxIsOneVoid)
   EXPECT_DOUBLE_EQ(v[LARGEST], 125.0);
   EXPECT_DOUBLE_EQ(v[NSTRUCT], 1.0);
   EXPECT_DOUBLE_EQ(v[STRUCT_FRACTION], 1.0);
+  EXPECT_DOUBLE_EQ(v[NPERCOLATING], 1.0);
 }
 
 TEST(VoidsConstructed, FullBoxHasNoVoid)
@@ -232,6 +245,41 @@ TEST(VoidsConstructed, CavitiesJoinedThroughThePeriodicBoundaryAreOneVoid)
   EXPECT_DOUBLE_EQ(v[NDV], 1.0);
   EXPECT_DOUBLE_EQ(v[LARGEST], 5.0);
   EXPECT_DOUBLE_EQ(v[NSTRUCT], 1.0);
+  EXPECT_DOUBLE_EQ(v[NPERCOLATING], 0.0);
+}
+
+TEST(VoidsConstructed, ChannelsThroughTheBoxPercolate)
+{
+  // along x at (y, z) = (3, 3); a staircase in x and y at z = 6 that meets
+  // itself across both boundaries; a diagonal line of subcells (i, i, i)
+  std::vector<std::array<int, 3>> straight, staircase, diagonal;
+  for (int i = 0; i < 8; i++) {
+    straight.push_back({i, 3, 3});
+    staircase.push_back({i, i, 6});
+    staircase.push_back({(i + 1) % 8, i, 6});
+    diagonal.push_back({i, i, i});
+  }
+  auto joined = [](std::vector<std::array<int, 3>> a, const std::vector<std::array<int, 3>> &b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+  };
+  auto vectors = [&](const std::vector<std::array<int, 3>> &holes, int connectivity) {
+    Lammps lmp;
+    lmp.commands(empty_box(8, 8, 8) + filled_but(8, 0.2, holes) +
+                 fmt::format("compute v all voids/subcell connectivity {}\nrun 0 post no",
+                             connectivity));
+    return voids_vector(lmp, "v");
+  };
+  EXPECT_DOUBLE_EQ(vectors(straight, 6)[NPERCOLATING], 1.0);
+  EXPECT_DOUBLE_EQ(vectors(joined(straight, staircase), 6)[NPERCOLATING], 2.0);
+  EXPECT_DOUBLE_EQ(vectors(joined(straight, staircase), 6)[NDV], 2.0);
+  // one subcell less and the straight channel is a closed void of 7 subcells
+  auto blocked = straight;
+  blocked.pop_back();
+  EXPECT_DOUBLE_EQ(vectors(blocked, 6)[NPERCOLATING], 0.0);
+  EXPECT_DOUBLE_EQ(vectors(blocked, 6)[LARGEST], 7.0);
+  EXPECT_DOUBLE_EQ(vectors(diagonal, 6)[NPERCOLATING], 0.0);
+  EXPECT_DOUBLE_EQ(vectors(diagonal, 26)[NPERCOLATING], 1.0);
 }
 
 TEST(VoidsConstructed, DiagonalChainIsConnectedOnlyWith26Neighbors)
@@ -313,6 +361,7 @@ TEST_P(VoidsRandom, MatchTheAllPairsReference)
       EXPECT_DOUBLE_EQ(v[NDV], ref.sizes.size());
       EXPECT_DOUBLE_EQ(v[LARGEST], ref.sizes.empty() ? 0 : ref.sizes.front());
       EXPECT_DOUBLE_EQ(v[NSTRUCT], structural);
+      EXPECT_DOUBLE_EQ(v[NPERCOLATING], ref.percolating);
       if (ref.nvoid_cells > 0)
         EXPECT_DOUBLE_EQ(v[STRUCT_FRACTION], double(structural_cells) / ref.nvoid_cells);
     }

@@ -24,10 +24,10 @@
 using namespace LAMMPS_NS;
 using namespace GranularCohesive;
 
-// subcells one rank may hold (9 bytes each)
-static constexpr double MAX_LOCAL_SUBCELLS = 5.0e8;
+// subcells one rank may hold (about 70 bytes each while labeling)
+static constexpr double MAX_LOCAL_SUBCELLS = 1.0e8;
 
-enum { FV, NVC, NC, NDV, NSTRUCT, LARGEST, STRUCT_FRACTION, NVALUES };
+enum { FV, NVC, NC, NDV, NSTRUCT, LARGEST, STRUCT_FRACTION, NPERCOLATING, NVALUES };
 
 /* ----------------------------------------------------------------------
    compute ID group voids/subcell [size s] [threshold n] [connectivity 6|26]
@@ -195,6 +195,7 @@ void ComputeVoidsSubcell::compute_vector()
   vector[LARGEST] = static_cast<double>(s.largest);
   vector[STRUCT_FRACTION] =
       (s.nvoid_cells > 0) ? static_cast<double>(s.structural_cells) / s.nvoid_cells : 0.0;
+  vector[NPERCOLATING] = static_cast<double>(s.npercolating);
 }
 
 /* ----------------------------------------------------------------------

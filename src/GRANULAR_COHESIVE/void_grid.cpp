@@ -7,39 +7,122 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numeric>
 #include <unordered_map>
-#include <utility>
 
 using namespace LAMMPS_NS::GranularCohesive;
 
 namespace {
 
-// union-find over arbitrary int64 keys; the root of a set is its smallest key
-class LabelSets {
+// image of a subcell's copy relative to a reference copy, in box lengths
+using Winding = std::array<int32_t, 3>;
+
+Winding operator+(const Winding &a, const Winding &b)
+{
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
+Winding operator-(const Winding &a, const Winding &b)
+{
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+bool is_zero(const Winding &w)
+{
+  return (w[0] == 0) && (w[1] == 0) && (w[2] == 0);
+}
+
+// a winding in one int64 for the face exchange: 21 bits per component
+constexpr int64_t WINDING_BIAS = int64_t(1) << 20;
+constexpr int64_t WINDING_MASK = (int64_t(1) << 21) - 1;
+int64_t pack(const Winding &w)
+{
+  return ((w[0] + WINDING_BIAS) << 42) | ((w[1] + WINDING_BIAS) << 21) | (w[2] + WINDING_BIAS);
+}
+Winding unpack(int64_t packed)
+{
+  return {static_cast<int32_t>((packed >> 42) - WINDING_BIAS),
+          static_cast<int32_t>(((packed >> 21) & WINDING_MASK) - WINDING_BIAS),
+          static_cast<int32_t>((packed & WINDING_MASK) - WINDING_BIAS)};
+}
+
+struct SetNode {
+  int64_t parent;
+  Winding up;    // image of this element's copy relative to its parent's copy
+  bool percolates;
+};
+
+// elements 0 .. n-1 (the subcells of a brick)
+class DenseNodes {
  public:
-  int64_t find(int64_t key)
+  explicit DenseNodes(int64_t n) : nodes_(n)
   {
-    auto it = parent.find(key);
-    if (it == parent.end()) return key;
-    int64_t root = it->second;
-    if (root == key) return key;
-    root = find(root);
-    it->second = root;
-    return root;
+    for (int64_t a = 0; a < n; a++) nodes_[a] = {a, {0, 0, 0}, false};
   }
-  void unite(int64_t a, int64_t b)
-  {
-    a = find(a);
-    b = find(b);
-    if (a == b) return;
-    if (a < b) std::swap(a, b);
-    parent[a] = b;
-    parent.emplace(b, b);
-  }
+  SetNode &node(int64_t a) { return nodes_[a]; }
 
  private:
-  std::unordered_map<int64_t, int64_t> parent;
+  std::vector<SetNode> nodes_;
+};
+
+// arbitrary int64 keys (void labels), created when first used
+class SparseNodes {
+ public:
+  SetNode &node(int64_t a) { return nodes_.try_emplace(a, SetNode{a, {0, 0, 0}, false}).first->second; }
+
+ private:
+  std::unordered_map<int64_t, SetNode> nodes_;
+};
+
+// Union-find whose elements know the image of their copy relative to their
+// root's copy.  Joining two elements of one set at different images closes a
+// loop around the periodic box: that set percolates.  The smaller key of two
+// roots stays root.
+template <typename Nodes> class WindingSets : public Nodes {
+ public:
+  using Nodes::Nodes;
+  using Nodes::node;
+
+  // root of `a`; w = winding of `a` relative to the root
+  int64_t find(int64_t a, Winding &w)
+  {
+    w = {0, 0, 0};
+    int64_t root = a;
+    while (node(root).parent != root) {
+      w = w + node(root).up;
+      root = node(root).parent;
+    }
+    Winding rest = w;    // path compression: the path hangs from the root
+    while (a != root) {
+      SetNode &n = node(a);
+      const int64_t next = n.parent;
+      const Winding up = n.up;
+      n.parent = root;
+      n.up = rest;
+      rest = rest - up;
+      a = next;
+    }
+    return root;
+  }
+  int64_t find(int64_t a)
+  {
+    Winding w;
+    return find(a, w);
+  }
+  // b's copy lies at image `shift` of a's copy
+  void unite(int64_t a, int64_t b, const Winding &shift)
+  {
+    Winding wa, wb;
+    const int64_t ra = find(a, wa), rb = find(b, wb);
+    const Winding d = wa + shift - wb;    // rb's copy relative to ra's copy
+    if (ra == rb) {
+      if (!is_zero(d)) node(ra).percolates = true;
+      return;
+    }
+    const int64_t root = std::min(ra, rb), child = std::max(ra, rb);
+    node(child).parent = root;
+    node(child).up = (child == rb) ? d : Winding{0, 0, 0} - d;
+    node(root).percolates = node(root).percolates || node(child).percolates;
+  }
+  bool percolates(int64_t a) { return node(find(a)).percolates; }
+  void set_percolates(int64_t a) { node(find(a)).percolates = true; }
 };
 
 // every rank's vector of int64, concatenated, on every rank
@@ -112,24 +195,28 @@ void VoidGrid::mark_sphere(const double *x, double r)
 
 VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
 {
-  // neighbor offsets: faces only, or faces, edges and corners
+  // neighbor offsets, one of each pair +o / -o (a link is joined once):
+  // faces only, or faces, edges and corners
   std::vector<std::array<int, 3>> offsets;
-  for (int dk = -1; dk <= 1; dk++)
+  for (int dk = 0; dk <= 1; dk++)
     for (int dj = -1; dj <= 1; dj++)
       for (int di = -1; di <= 1; di++) {
+        if ((dk == 0) && ((dj < 0) || ((dj == 0) && (di <= 0)))) continue;
         const int nonzero = (di != 0) + (dj != 0) + (dk != 0);
-        if (nonzero == 0 || (connectivity == 6 && nonzero > 1)) continue;
+        if (connectivity == 6 && nonzero > 1) continue;
         offsets.push_back({di, dj, dk});
       }
-  // periodic index of i in [-1, n]: a table instead of a modulo per neighbor
-  std::vector<int> wrapped[3];
+  // periodic index of i in [-1, n] and the box image it lies in: tables
+  // instead of a modulo per neighbor
+  std::vector<int> wrapped[3], image[3];
   for (int d = 0; d < 3; d++) {
     wrapped[d].resize(n_[d] + 2);
-    for (int i = -1; i <= n_[d]; i++) wrapped[d][i + 1] = ((i % n_[d]) + n_[d]) % n_[d];
+    image[d].resize(n_[d] + 2);
+    for (int i = -1; i <= n_[d]; i++) {
+      wrapped[d][i + 1] = ((i % n_[d]) + n_[d]) % n_[d];
+      image[d][i + 1] = (i < 0) ? -1 : (i >= n_[d] ? 1 : 0);
+    }
   }
-  auto wrap = [&](int i, int d) {
-    return wrapped[d][i + 1];
-  };
   // a subcell can have a neighbor on another rank only on a face of my brick
   // along a dimension that my brick does not span entirely
   auto on_shared_face = [&](int i, int j, int k) {
@@ -139,33 +226,29 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
     return false;
   };
 
-  // 1. components inside my brick (union-find on local indices)
+  // 1. components inside my brick
   const int64_t nlocal = static_cast<int64_t>(filled_.size());
-  std::vector<int64_t> parent(nlocal);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int64_t a) {
-    while (parent[a] != a) a = parent[a] = parent[parent[a]];
-    return a;
-  };
-
-  std::vector<int64_t> boundary;    // (global index, local label) of void cells on brick faces
+  WindingSets<DenseNodes> cells(nlocal);
   for (int k = lo_[2]; k <= hi_[2]; k++)
     for (int j = lo_[1]; j <= hi_[1]; j++)
       for (int i = lo_[0]; i <= hi_[0]; i++) {
         const int64_t c = local_index(i, j, k);
         if (filled_[c]) continue;
         for (const auto &o : offsets) {
-          const int ni = wrap(i + o[0], 0), nj = wrap(j + o[1], 1), nk = wrap(k + o[2], 2);
+          const int ni = wrapped[0][i + o[0] + 1], nj = wrapped[1][j + o[1] + 1],
+                    nk = wrapped[2][k + o[2] + 1];
           if (!mine(ni, nj, nk)) continue;
           const int64_t nc = local_index(ni, nj, nk);
           if (filled_[nc]) continue;
-          const int64_t a = find(c), b = find(nc);
-          if (a != b) parent[std::max(a, b)] = std::min(a, b);
+          cells.unite(c, nc,
+                      {image[0][i + o[0] + 1], image[1][j + o[1] + 1], image[2][k + o[2] + 1]});
         }
       }
 
-  // local label of a component: the smallest global index of its subcells
+  // local label of a component: the smallest global index of its subcells;
+  // reference copy of a component: the copy of that subcell
   std::vector<int64_t> root_label(nlocal, -1);
+  std::vector<Winding> label_winding(nlocal);
   label_.assign(nlocal, -1);
   int64_t nvoid_local = 0;
   for (int k = lo_[2]; k <= hi_[2]; k++)
@@ -174,73 +257,100 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
         const int64_t c = local_index(i, j, k);
         if (filled_[c]) continue;
         nvoid_local++;
-        const int64_t r = find(c);
+        Winding w;
+        const int64_t r = cells.find(c, w);
         const int64_t g = global_index(i, j, k);
-        if (root_label[r] < 0 || g < root_label[r]) root_label[r] = g;
+        if (root_label[r] < 0 || g < root_label[r]) {
+          root_label[r] = g;
+          label_winding[r] = w;
+        }
       }
 
+  // void subcells on shared faces: (global index, local label, winding
+  // relative to the label's copy)
+  std::vector<int64_t> boundary;
   for (int k = lo_[2]; k <= hi_[2]; k++)
     for (int j = lo_[1]; j <= hi_[1]; j++)
       for (int i = lo_[0]; i <= hi_[0]; i++) {
         const int64_t c = local_index(i, j, k);
-        if (filled_[c]) continue;
-        label_[c] = root_label[find(c)];
-        if (on_shared_face(i, j, k)) {
-          boundary.push_back(global_index(i, j, k));
-          boundary.push_back(label_[c]);
-        }
+        if (filled_[c] || !on_shared_face(i, j, k)) continue;
+        Winding w;
+        const int64_t r = cells.find(c, w);
+        boundary.push_back(global_index(i, j, k));
+        boundary.push_back(root_label[r]);
+        boundary.push_back(pack(w - label_winding[r]));
       }
 
-  // 2. merge across brick faces: every rank joins the same gathered pairs
+  // 2. merge across brick faces: every rank joins the same gathered links
   const std::vector<int64_t> faces = allgather(comm_, boundary);
-  std::unordered_map<int64_t, int64_t> face_label;
-  face_label.reserve(faces.size() / 2);
-  for (std::size_t m = 0; m < faces.size(); m += 2) face_label[faces[m]] = faces[m + 1];
-  LabelSets sets;
-  for (std::size_t m = 0; m < faces.size(); m += 2) {
+  std::unordered_map<int64_t, std::size_t> face_at;
+  face_at.reserve(faces.size() / 3);
+  for (std::size_t m = 0; m < faces.size(); m += 3) face_at[faces[m]] = m;
+  WindingSets<SparseNodes> voids;
+  for (std::size_t m = 0; m < faces.size(); m += 3) {
     const int64_t g = faces[m];
     const int i = static_cast<int>(g % n_[0]);
     const int j = static_cast<int>((g / n_[0]) % n_[1]);
     const int k = static_cast<int>(g / (static_cast<int64_t>(n_[0]) * n_[1]));
     for (const auto &o : offsets) {
-      auto it =
-          face_label.find(global_index(wrap(i + o[0], 0), wrap(j + o[1], 1), wrap(k + o[2], 2)));
-      if (it != face_label.end()) sets.unite(faces[m + 1], it->second);
+      const auto it = face_at.find(global_index(wrapped[0][i + o[0] + 1],
+                                                wrapped[1][j + o[1] + 1], wrapped[2][k + o[2] + 1]));
+      if (it == face_at.end()) continue;
+      const Winding shift = {image[0][i + o[0] + 1], image[1][j + o[1] + 1],
+                             image[2][k + o[2] + 1]};
+      // neighbor label's copy relative to my label's copy
+      const Winding d = unpack(faces[m + 2]) + shift - unpack(faces[it->second + 2]);
+      voids.unite(faces[m + 1], faces[it->second + 1], d);
     }
   }
-  // the merged label of each local component, then of each subcell
-  for (int64_t r = 0; r < nlocal; r++)
-    if (root_label[r] >= 0) root_label[r] = sets.find(root_label[r]);
-  for (int64_t c = 0; c < nlocal; c++)
-    if (!filled_[c]) label_[c] = root_label[find(c)];
 
-  // 3. size of every void: (label, count) of my components, summed over ranks
+  // 3. size of every void and whether it percolates: (label, count,
+  // percolates) of my components after the merge, summed over ranks
   std::vector<int64_t> component_size(nlocal, 0);
   for (int64_t c = 0; c < nlocal; c++)
-    if (!filled_[c]) component_size[find(c)]++;
-  std::unordered_map<int64_t, int64_t> local_size;
-  for (int64_t c = 0; c < nlocal; c++)
-    if (component_size[c] > 0) local_size[root_label[c]] += component_size[c];
-  std::vector<int64_t> pairs;
-  pairs.reserve(2 * local_size.size());
-  for (const auto &entry : local_size) {
-    pairs.push_back(entry.first);
-    pairs.push_back(entry.second);
+    if (!filled_[c]) component_size[cells.find(c)]++;
+  struct Part {
+    int64_t size = 0;
+    bool percolates = false;
+  };
+  std::unordered_map<int64_t, Part> local_part;
+  for (int64_t r = 0; r < nlocal; r++) {
+    if (component_size[r] == 0) continue;
+    root_label[r] = voids.find(root_label[r]);
+    Part &part = local_part[root_label[r]];
+    part.size += component_size[r];
+    part.percolates = part.percolates || cells.percolates(r);
   }
-  const std::vector<int64_t> all_pairs = allgather(comm_, pairs);
-  std::unordered_map<int64_t, int64_t> size_of;
-  for (std::size_t m = 0; m < all_pairs.size(); m += 2) size_of[all_pairs[m]] += all_pairs[m + 1];
+  for (int64_t c = 0; c < nlocal; c++)
+    if (!filled_[c]) label_[c] = root_label[cells.find(c)];
+
+  std::vector<int64_t> parts;
+  parts.reserve(3 * local_part.size());
+  for (const auto &entry : local_part) {
+    parts.push_back(entry.first);
+    parts.push_back(entry.second.size);
+    parts.push_back(entry.second.percolates);
+  }
+  const std::vector<int64_t> all_parts = allgather(comm_, parts);
+  std::unordered_map<int64_t, Part> void_of;
+  for (std::size_t m = 0; m < all_parts.size(); m += 3) {
+    Part &v = void_of[all_parts[m]];
+    v.size += all_parts[m + 1];
+    v.percolates = v.percolates || all_parts[m + 2] || voids.percolates(all_parts[m]);
+  }
 
   Summary s{};
   s.ncells = static_cast<int64_t>(n_[0]) * n_[1] * n_[2];
   MPI_Allreduce(&nvoid_local, &s.nvoid_cells, 1, MPI_INT64_T, MPI_SUM, comm_);
-  s.nvoids = static_cast<int64_t>(size_of.size());
-  for (const auto &entry : size_of) {
-    s.largest = std::max(s.largest, entry.second);
-    if (entry.second >= threshold) {
+  s.nvoids = static_cast<int64_t>(void_of.size());
+  for (const auto &entry : void_of) {
+    const Part &v = entry.second;
+    s.largest = std::max(s.largest, v.size);
+    if (v.size >= threshold) {
       s.nstructural++;
-      s.structural_cells += entry.second;
+      s.structural_cells += v.size;
     }
+    if (v.percolates) s.npercolating++;
   }
   return s;
 }

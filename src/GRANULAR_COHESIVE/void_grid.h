@@ -8,6 +8,9 @@
    void subcells on brick faces and one (label, size) pair per component are
    exchanged, never the whole grid.  Labels are the smallest global subcell
    index of a void, so every result is the same on any number of ranks.
+   A void percolates when it connects a subcell to one of its own periodic
+   images (it wraps around the box): the union-find keeps, for each
+   subcell, the box image of its copy relative to its root's copy.
    Knows nothing of LAMMPS.
 ------------------------------------------------------------------------- */
 
@@ -31,6 +34,7 @@ namespace GranularCohesive {
       int64_t nstructural;         // voids of at least `threshold` subcells
       int64_t largest;             // subcells in the largest void
       int64_t structural_cells;    // void subcells in structural voids
+      int64_t npercolating;        // voids that wrap around the periodic box
     };
 
     // n: subcells per dimension; lo, hi: first and last index of my brick;
