@@ -58,7 +58,11 @@ def parse_settings(line):
 
 
 def read_table(path):
-    """Read a settle.dat table; a partly written last row is ignored."""
+    """Read a settle.dat table; a partly written last row is ignored.
+
+    A run continued from a restart file appends rows from the restart's time
+    on: they replace the rows of the first run from that time.
+    """
     with open(path, encoding="utf-8") as handle:
         lines = handle.read().splitlines()
     if len(lines) < 2 or not lines[0].startswith("#") or not lines[1].startswith("#"):
@@ -70,8 +74,11 @@ def read_table(path):
     rows = []
     for line in lines[2:]:
         words = line.split()
-        if len(words) == len(COLUMNS):
-            rows.append([float(word) for word in words])
+        if len(words) == len(COLUMNS) and not line.startswith("#"):
+            row = [float(word) for word in words]
+            while rows and rows[-1][0] >= row[0]:
+                rows.pop()
+            rows.append(row)
     data = np.array(rows, dtype=float).reshape(-1, len(COLUMNS))
     return Table(meta, {name: data[:, k] for k, name in enumerate(COLUMNS)}, pathlib.Path(path))
 

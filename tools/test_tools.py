@@ -111,6 +111,18 @@ class ReadTest(unittest.TestCase):
         self.assertEqual(len(table), 5)
         self.assertFalse(table.complete())
 
+    def test_continued_run_replaces_the_rows_from_its_restart_time(self):
+        write_table(self.path / "settle.dat", rows=10)
+        lines = (self.path / "settle.dat").read_text().splitlines()
+        # continued from the restart at the 7th row: title again, rows 7 .. 16
+        write_table(self.path / "more.dat")
+        more = (self.path / "more.dat").read_text().splitlines()
+        (self.path / "settle.dat").write_text("\n".join(lines + more[1:2] + more[8:]) + "\n")
+        table = gc_analysis.read_table(self.path / "settle.dat")
+        self.assertEqual(len(table), 16)
+        self.assertTrue(np.all(np.diff(table["time"]) > 0))
+        self.assertEqual(table["N_dv"][9], 9)
+
     def test_wrong_columns_are_an_error(self):
         (self.path / "bad.dat").write_text("# model 4\n# time phi\n0 0.05\n")
         with self.assertRaisesRegex(ValueError, "columns"):

@@ -119,6 +119,17 @@ add_example_test(settling_model4 1 ${GC_EXAMPLES}/settling/in.settle
   "settled: model 4 n 300 tau_ramp 30 phi = 0[.][1-7]" ${GC_SETTLE_SHORT})
 add_example_test(settling_model4 4 ${GC_EXAMPLES}/settling/in.settle
   "settled: model 4 n 300 tau_ramp 30 phi = 0[.][1-7]" ${GC_SETTLE_SHORT})
+# a run with restart files, then a second one continued from the first file
+add_example_test(settling_restart 2 ${GC_EXAMPLES}/settling/in.settle
+  "settled: model 4 n 300 tau_ramp 30 phi = 0[.][1-7]" ${GC_SETTLE_SHORT} -var nrestart 2000)
+add_test(NAME Example:settling_resume_np2
+  COMMAND ${MPIEXEC_EXECUTABLE} -np 2 ${LAMMPS_BINARY_DIR}/lmp -in ${GC_EXAMPLES}/settling/in.settle
+    -log none ${GC_SETTLE_SHORT} -var nrestart 2000 -var resume 2000
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/examples/settling_restart_np2)
+set_tests_properties(Example:settling_restart_np2 PROPERTIES FIXTURES_SETUP settle_restart)
+set_tests_properties(Example:settling_resume_np2 PROPERTIES FIXTURES_REQUIRED settle_restart
+  ENVIRONMENT "${GC_TEST_ENVIRONMENT}" PROCESSORS 2 FAIL_REGULAR_EXPRESSION "ERROR"
+  PASS_REGULAR_EXPRESSION "read_restart.*\n(.*\n)*settled: model 4 n 300 tau_ramp 30 phi = 0[.][1-7]")
 add_example_test(aggregation 2 ${GC_EXAMPLES}/aggregation/in.aggregation
   "Total wall time" -var n 300 -var steps 2000)
 
