@@ -6,8 +6,9 @@ file from in.prepare_packing), each from the same state: read_data, small
 random velocities and spins, 100 warm-up steps, then the timed steps.  The
 variants are repeated in rounds (all variants once per round), so that a slow
 phase of the machine hits all of them alike.  The table gives medians over the
-rounds: the loop rate, the Pair time per step (slowest rank), and the ratio of
-Pair times against the matching stock style, taken within each round.
+rounds: the loop rate, the Pair time per step (slowest rank), the ratio of
+Pair times against the matching stock style, taken within each round, and the
+memory per atom (LAMMPS' estimate: atoms, neighbor lists, contact history).
 
     bench/pair_throughput.py build/bench/packing.32k.data --steps 1000 --np 1 --rounds 3
 """
@@ -70,7 +71,7 @@ def variant_input(data, steps, rnd, label, pair):
 
 
 def parse(log):
-    """{(round, label): {loop, procs, steps, atoms, pair_min, pair_max}}"""
+    """{(round, label): {loop, procs, steps, atoms, pair_min, pair_max, mbytes}}"""
     results = {}
     label = None
     for line in log.splitlines():
@@ -82,6 +83,9 @@ def parse(log):
         if m and label:
             loop, procs, steps, atoms = float(m[1]), int(m[2]), int(m[3]), int(m[4])
             results.setdefault(label, {}).update(loop=loop, procs=procs, steps=steps, atoms=atoms)
+        m = re.match(r"Per MPI rank memory allocation \(min/avg/max\) = \S+ \| (\S+) \|", line)
+        if m and label:
+            results.setdefault(label, {})["mbytes"] = float(m[1])
         m = re.match(r"Pair\s+\|\s+(\S+)\s+\|\s+(\S+)\s+\|\s+(\S+)", line)
         if m and label and "steps" in results.get(label, {}) and results[label]["steps"] > 100:
             results[label]["pair_min"] = float(m[1])
@@ -113,7 +117,8 @@ def main():
 
     print(f"# {args.steps} steps, {args.np} rank(s), {args.rounds} rounds, "
           f"data {os.path.basename(args.data)}, medians over the rounds")
-    print(f"{'variant':42s} {'Matom-step/s':>12s} {'Pair us/step':>12s} {'Pair ratio':>10s}")
+    print(f"{'variant':42s} {'Matom-step/s':>12s} {'Pair us/step':>12s} {'Pair ratio':>10s} "
+          f"{'bytes/atom':>10s}")
     for label, _, reference in VARIANTS:
         runs = [results[(rnd, label)] for rnd in range(args.rounds)]
         rate = median([r["atoms"] * r["steps"] / r["loop"] / 1e6 for r in runs])
@@ -124,7 +129,9 @@ def main():
                 results[(rnd, reference)]["pair_max"] / results[(rnd, label)]["pair_max"]
                 for rnd in range(args.rounds)
             ]))
-        print(f"{label:42s} {rate:12.2f} {pair:12.1f} {ratio:>10s}")
+        # LAMMPS' own estimate (atoms, neighbor lists, history), all ranks
+        memory = median([r["mbytes"] * 1024**2 * r["procs"] / r["atoms"] for r in runs])
+        print(f"{label:42s} {rate:12.2f} {pair:12.1f} {ratio:>10s} {memory:10.0f}")
     return 0
 
 

@@ -24,7 +24,6 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import gc_analysis  # noqa: E402
-import sweep  # noqa: E402
 
 MODEL_COLOURS = {1: "tab:blue", 2: "tab:green", 3: "tab:orange", 4: "tab:red"}
 
@@ -200,7 +199,8 @@ def plot_sweep(folder, out):
         raise SystemExit(f"plots: no complete runs in {folder}")
     plot_phi_t(tables, out / "fig1a_phi_t.png", scaled=False)
     plot_phi_t(tables, out / "fig1b_phi_t_tau.png", scaled=True)
-    rows = sweep.read_results(pathlib.Path(folder) / "results.tsv")
+    rows = [{"model": model, "tau_ramp": tau, "phi_settled": table.settled()["phi"]}
+            for (model, tau, _), table in tables.items()]
     for line in plot_settled(rows, out / "fig1c_phi_settled.png", out / "fit.txt"):
         print(line)
     plot_voids_phi(tables, out / "fig2_voids_phi.png")
@@ -221,7 +221,8 @@ def main(argv=None):
     one.add_argument("--grid", type=pathlib.Path)
     one.add_argument("--threshold", type=int, default=10, help="structural void size")
     one.add_argument("--out", type=pathlib.Path, default=pathlib.Path("."))
-    many = commands.add_parser("sweep", help="figures of a sweep folder (tools/sweep.py)")
+    many = commands.add_parser("sweep", help="figures of a sweep folder (tools/sweep.py): "
+                               "model<M>_tau<T>_seed<S>/settle.dat")
     many.add_argument("folder", type=pathlib.Path)
     many.add_argument("--out", type=pathlib.Path)
     args = parser.parse_args(argv)

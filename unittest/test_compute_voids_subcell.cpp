@@ -265,9 +265,9 @@ TEST(VoidsConstructed, ChannelsThroughTheBoxPercolate)
   };
   auto vectors = [&](const std::vector<std::array<int, 3>> &holes, int connectivity) {
     Lammps lmp;
-    lmp.commands(empty_box(8, 8, 8) + filled_but(8, 0.2, holes) +
-                 fmt::format("compute v all voids/subcell connectivity {}\nrun 0 post no",
-                             connectivity));
+    lmp.commands(
+        empty_box(8, 8, 8) + filled_but(8, 0.2, holes) +
+        fmt::format("compute v all voids/subcell connectivity {}\nrun 0 post no", connectivity));
     return voids_vector(lmp, "v");
   };
   EXPECT_DOUBLE_EQ(vectors(straight, 6)[NPERCOLATING], 1.0);

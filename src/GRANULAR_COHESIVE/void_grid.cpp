@@ -65,7 +65,10 @@ class DenseNodes {
 // arbitrary int64 keys (void labels), created when first used
 class SparseNodes {
  public:
-  SetNode &node(int64_t a) { return nodes_.try_emplace(a, SetNode{a, {0, 0, 0}, false}).first->second; }
+  SetNode &node(int64_t a)
+  {
+    return nodes_.try_emplace(a, SetNode{a, {0, 0, 0}, false}).first->second;
+  }
 
  private:
   std::unordered_map<int64_t, SetNode> nodes_;
@@ -77,8 +80,8 @@ class SparseNodes {
 // roots stays root.
 template <typename Nodes> class WindingSets : public Nodes {
  public:
-  using Nodes::Nodes;
   using Nodes::node;
+  using Nodes::Nodes;
 
   // root of `a`; w = winding of `a` relative to the root
   int64_t find(int64_t a, Winding &w)
@@ -293,8 +296,8 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
     const int j = static_cast<int>((g / n_[0]) % n_[1]);
     const int k = static_cast<int>(g / (static_cast<int64_t>(n_[0]) * n_[1]));
     for (const auto &o : offsets) {
-      const auto it = face_at.find(global_index(wrapped[0][i + o[0] + 1],
-                                                wrapped[1][j + o[1] + 1], wrapped[2][k + o[2] + 1]));
+      const auto it = face_at.find(global_index(wrapped[0][i + o[0] + 1], wrapped[1][j + o[1] + 1],
+                                                wrapped[2][k + o[2] + 1]));
       if (it == face_at.end()) continue;
       const Winding shift = {image[0][i + o[0] + 1], image[1][j + o[1] + 1],
                              image[2][k + o[2] + 1]};
