@@ -130,7 +130,9 @@ void ComputeVoidsSubcell::init()
     error->all(FLERR, "Compute voids/subcell does not support comm_style tiled");
 
   // a core touching one of my subcells lies within its radius of my brick
-  // (less below, one subcell more above, where my last subcell overhangs)
+  // (less below, one subcell more above, where my last subcell overhangs);
+  // along dimensions not split over ranks, periodic images are folded back
+  // without ghosts, so a single rank needs no ghost atoms at all
   double maxrad = 0.0;
   for (int i = 0; i < atom->nlocal; i++) maxrad = std::max(maxrad, atom->radius[i]);
   double maxrad_all;
@@ -143,7 +145,8 @@ void ComputeVoidsSubcell::init()
   // subcells grow by less than a factor 2 while the box shrinks
   reach = maxrad_all + 2.0 * side + neighbor->skin;
 
-  if (comm->cutghostuser < reach) {
+  const bool split = (comm->procgrid[0] > 1) || (comm->procgrid[1] > 1) || (comm->procgrid[2] > 1);
+  if (split && (comm->cutghostuser < reach)) {
     comm->cutghostuser = reach;
     if (comm->me == 0)
       utils::logmesg(lmp, "Compute voids/subcell: ghost cutoff raised to {:.6g}\n", reach);
@@ -173,9 +176,10 @@ void ComputeVoidsSubcell::compute_vector()
     }
   }
   VoidGrid grid(world, n, lo, hi, domain->boxlo, domain->prd);
-  const int nall = atom->nlocal + atom->nghost;
+  const int nlocal = atom->nlocal, nall = atom->nlocal + atom->nghost;
   for (int i = 0; i < nall; i++)
-    if (atom->mask[i] & groupbit) grid.mark_sphere(atom->x[i], atom->radius[i]);
+    if ((atom->mask[i] & groupbit) && ((i < nlocal) || !grid.folded_image(atom->x[i])))
+      grid.mark_sphere(atom->x[i], atom->radius[i]);
   const VoidGrid::Summary s = grid.label(connectivity, threshold);
 
   if (on_label_grid) {

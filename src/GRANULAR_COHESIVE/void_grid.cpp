@@ -159,6 +159,8 @@ VoidGrid::VoidGrid(MPI_Comm comm, const int n[3], const int lo[3], const int hi[
     size_[d] = std::max(0, hi[d] - lo[d] + 1);
     boxlo_[d] = boxlo[d];
     h_[d] = prd[d] / n[d];
+    hinv_[d] = n[d] / prd[d];
+    spans_[d] = (size_[d] == n[d]);
     nlocal *= size_[d];
   }
   filled_.assign(nlocal, 0);
@@ -168,30 +170,56 @@ VoidGrid::VoidGrid(MPI_Comm comm, const int n[3], const int lo[3], const int hi[
 
 void VoidGrid::mark_sphere(const double *x, double r)
 {
+  // subcells the sphere's bounding box covers: unwrapped along a dimension my
+  // brick spans (periodic images fold back), clipped to my brick otherwise
   int first[3], last[3];
   for (int d = 0; d < 3; d++) {
-    first[d] = std::max(lo_[d], static_cast<int>(std::floor((x[d] - r - boxlo_[d]) / h_[d])));
-    last[d] = std::min(hi_[d], static_cast<int>(std::floor((x[d] + r - boxlo_[d]) / h_[d])));
-    if (first[d] > last[d]) return;
+    first[d] = static_cast<int>(std::floor((x[d] - r - boxlo_[d]) * hinv_[d]));
+    last[d] = static_cast<int>(std::floor((x[d] + r - boxlo_[d]) * hinv_[d]));
+    if (!spans_[d]) {
+      first[d] = std::max(first[d], lo_[d]);
+      last[d] = std::min(last[d], hi_[d]);
+      if (first[d] > last[d]) return;
+    }
   }
-  const double rsq = r * r;
-  for (int k = first[2]; k <= last[2]; k++) {
-    // squared distance from the centre to the subcell, dimension by dimension
-    auto gap = [&](int d, int i) {
+  // squared distance from the centre to each subcell's slab, per dimension,
+  // and the subcell's index in my brick
+  for (int d = 0; d < 3; d++) {
+    const int span = last[d] - first[d] + 1;
+    if (static_cast<int>(gapsq_[d].size()) < span) {
+      gapsq_[d].resize(span);
+      offset_[d].resize(span);
+    }
+    for (int i = first[d]; i <= last[d]; i++) {
       const double cell_lo = boxlo_[d] + i * h_[d];
       const double cell_hi = cell_lo + h_[d];
       const double g = (x[d] < cell_lo) ? cell_lo - x[d] : (x[d] > cell_hi ? x[d] - cell_hi : 0.0);
-      return g * g;
-    };
-    const double gz = gap(2, k);
-    if (gz >= rsq) continue;
-    for (int j = first[1]; j <= last[1]; j++) {
-      const double gyz = gz + gap(1, j);
-      if (gyz >= rsq) continue;
-      for (int i = first[0]; i <= last[0]; i++)
-        if (gyz + gap(0, i) < rsq) filled_[local_index(i, j, k)] = 1;
+      gapsq_[d][i - first[d]] = g * g;
+      offset_[d][i - first[d]] = spans_[d] ? ((i % n_[d]) + n_[d]) % n_[d] - lo_[d] : i - lo_[d];
     }
   }
+  const double rsq = r * r;
+  for (int k = 0; k <= last[2] - first[2]; k++) {
+    const double gz = gapsq_[2][k];
+    if (gz >= rsq) continue;
+    for (int j = 0; j <= last[1] - first[1]; j++) {
+      const double gyz = gz + gapsq_[1][j];
+      if (gyz >= rsq) continue;
+      unsigned char *row =
+          &filled_[(static_cast<int64_t>(offset_[2][k]) * size_[1] + offset_[1][j]) * size_[0]];
+      for (int i = 0; i <= last[0] - first[0]; i++)
+        if (gyz + gapsq_[0][i] < rsq) row[offset_[0][i]] = 1;
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool VoidGrid::folded_image(const double *x) const
+{
+  for (int d = 0; d < 3; d++)
+    if (spans_[d] && ((x[d] < boxlo_[d]) || (x[d] >= boxlo_[d] + n_[d] * h_[d]))) return true;
+  return false;
 }
 
 /* ---------------------------------------------------------------------- */

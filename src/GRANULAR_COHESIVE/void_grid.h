@@ -42,9 +42,15 @@ namespace GranularCohesive {
     VoidGrid(MPI_Comm comm, const int n[3], const int lo[3], const int hi[3], const double boxlo[3],
              const double prd[3]);
 
-    // mark the subcells of my brick that a sphere of radius r at x intersects
-    // (x may lie outside the box: periodic images are passed as such)
+    // mark the subcells of my brick that a sphere of radius r at x intersects;
+    // x may lie outside the box.  Along a dimension my brick spans entirely
+    // the sphere's periodic images are marked with it; along the others
+    // they must be passed as spheres of their own (ghost atoms).
     void mark_sphere(const double *x, double r);
+
+    // true for a periodic image (outside the box) along a dimension my brick
+    // spans: mark_sphere() of the original marks its subcells already
+    bool folded_image(const double *x) const;
 
     // collective: label the voids; connectivity 6 or 26
     Summary label(int connectivity, int64_t threshold);
@@ -60,8 +66,12 @@ namespace GranularCohesive {
    private:
     MPI_Comm comm_;
     int n_[3], lo_[3], hi_[3], size_[3];
-    double boxlo_[3], h_[3];
+    double boxlo_[3], h_[3], hinv_[3];
+    bool spans_[3];    // my brick holds every subcell along this dimension
     std::vector<unsigned char> filled_;
+    // mark_sphere's per-dimension tables: squared distances, brick indices
+    std::vector<double> gapsq_[3];
+    std::vector<int> offset_[3];
     std::vector<int64_t> label_;
 
     int64_t global_index(int i, int j, int k) const
