@@ -10,7 +10,7 @@
     wall time per simulated time unit; the scatter of phi_settled over seeds
     at the recommended dt says which errors are below the statistical noise.
 
-Writes a table to stdout and the plot bench/speed_vs_error.png (or --plot).
+Writes a table to stdout and the plot build/bench/speed_vs_error.png (--plot).
 
     bench/speed_vs_error.py --np 1
 """
@@ -98,7 +98,7 @@ def main():
     parser.add_argument("--seeds", type=int, nargs="+", default=[2231, 4466, 6697, 8928],
                         help="the first is the fixed seed; all give the scatter")
     parser.add_argument("--np", type=int, default=1)
-    parser.add_argument("--plot", default=os.path.join(ROOT, "bench/speed_vs_error.png"))
+    parser.add_argument("--plot", default=os.path.join(ROOT, "build/bench/speed_vs_error.png"))
     args = parser.parse_args()
     v = 0.1
     dts = sorted(args.dt, reverse=True)
@@ -159,6 +159,7 @@ def main():
     right.set_xlabel("dt")
     right.set_ylabel("wall s per time unit (settling)")
     figure.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(args.plot)), exist_ok=True)
     figure.savefig(args.plot, dpi=120)
     print(f"# plot: {args.plot}")
     return 0

@@ -177,11 +177,16 @@ def plot_settled(rows, path, report_path):
 
 def plot_voids_phi(tables, path):
     figure, (left, right) = plt.subplots(1, 2, figsize=(9.6, 4.2))
+    taus = sorted({tau for model, tau, _ in tables if model == 4})
+    colours = {tau: plt.get_cmap("viridis")(k / max(1, len(taus) - 1)) for k, tau in enumerate(taus)}
+    labelled = set()
     for (model, tau, _), table in sorted(tables.items()):
         if model != 4:
             continue
-        left.plot(table["phi"], table["f_v"], lw=1, label=rf"$\tau$ = {tau:g}")
-        right.plot(table["phi"], table["N_dv"], lw=1, label=rf"$\tau$ = {tau:g}")
+        label = None if tau in labelled else rf"$\tau_{{ramp}}$ = {tau:g}"
+        labelled.add(tau)
+        left.plot(table["phi"], table["f_v"], lw=1, color=colours[tau], label=label)
+        right.plot(table["phi"], table["N_dv"], lw=1, color=colours[tau], label=label)
     for axes, name in ((left, r"$f_v$"), (right, r"$N_{dv}$")):
         axes.set_xlabel(r"$\phi$")
         axes.set_ylabel(name)
