@@ -35,7 +35,7 @@ enum { FV, NVC, NC, NDV, NSTRUCT, LARGEST, STRUCT_FRACTION, NPERCOLATING, NVALUE
 
 ComputeVoidsSubcell::ComputeVoidsSubcell(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), subcell(1.0), threshold(10), connectivity(6), reach(0.0),
-    grid3d(nullptr), label3d(nullptr), labels_step(-1)
+    grid3d(nullptr), label3d(nullptr), labels_step(-1), void_grid(nullptr)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -67,12 +67,14 @@ ComputeVoidsSubcell::ComputeVoidsSubcell(LAMMPS *lmp, int narg, char **arg) :
   vector = new double[NVALUES];
   pergrid_flag = 1;
   setup_label_grid();
+  void_grid = new VoidGrid(world);
 }
 
 ComputeVoidsSubcell::~ComputeVoidsSubcell()
 {
   delete[] vector;
   delete_label_grid();
+  delete void_grid;
 }
 
 /* ----------------------------------------------------------------------
@@ -175,7 +177,8 @@ void ComputeVoidsSubcell::compute_vector()
       hi[d] = static_cast<int>(std::ceil(split[d][loc + 1] * n[d])) - 1;
     }
   }
-  VoidGrid grid(world, n, lo, hi, domain->boxlo, domain->prd);
+  VoidGrid &grid = *void_grid;
+  grid.reset(n, lo, hi, domain->boxlo, domain->prd);
   const int nlocal = atom->nlocal, nall = atom->nlocal + atom->nghost;
   for (int i = 0; i < nall; i++)
     if ((atom->mask[i] & groupbit) && ((i < nlocal) || !grid.folded_image(atom->x[i])))
@@ -250,5 +253,5 @@ double ComputeVoidsSubcell::memory_usage()
 {
   double cells = 1.0;
   for (int d = 0; d < 3; d++) cells *= (hi_out[d] - lo_out[d] + 1);
-  return cells * sizeof(double);
+  return cells * sizeof(double) + void_grid->memory_usage();
 }

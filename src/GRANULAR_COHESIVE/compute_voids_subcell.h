@@ -14,6 +14,9 @@ ComputeStyle(voids/subcell,ComputeVoidsSubcell);
 #include "compute.h"
 
 namespace LAMMPS_NS {
+namespace GranularCohesive {
+  class VoidGrid;
+}
 
 class ComputeVoidsSubcell : public Compute {
  public:
@@ -42,6 +45,9 @@ class ComputeVoidsSubcell : public Compute {
   int lo_in[3], hi_in[3], lo_out[3], hi_out[3];
   double ***label3d;
   bigint labels_step;    // step of the labels in label3d, -1 if none
+
+  // marks and labels the subcells; keeps its buffers between evaluations
+  GranularCohesive::VoidGrid *void_grid;
 
   void subcell_counts(int *) const;
   void setup_label_grid();

@@ -43,23 +43,20 @@ Winding unpack(int64_t packed)
           static_cast<int32_t>((packed & WINDING_MASK) - WINDING_BIAS)};
 }
 
-struct SetNode {
-  int64_t parent;
-  Winding up;    // image of this element's copy relative to its parent's copy
-  bool percolates;
-};
+using SetNode = WindingNode;
 
-// elements 0 .. n-1 (the subcells of a brick)
+// elements 0 .. n-1 (the subcells of a brick), in a buffer kept by the caller
 class DenseNodes {
  public:
-  explicit DenseNodes(int64_t n) : nodes_(n)
+  DenseNodes(std::vector<SetNode> &nodes, int64_t n) : nodes_(nodes)
   {
+    nodes_.resize(n);
     for (int64_t a = 0; a < n; a++) nodes_[a] = {a, {0, 0, 0}, false};
   }
   SetNode &node(int64_t a) { return nodes_[a]; }
 
  private:
-  std::vector<SetNode> nodes_;
+  std::vector<SetNode> &nodes_;
 };
 
 // arbitrary int64 keys (void labels), created when first used
@@ -147,9 +144,8 @@ std::vector<int64_t> allgather(MPI_Comm comm, const std::vector<int64_t> &mine)
 
 /* ---------------------------------------------------------------------- */
 
-VoidGrid::VoidGrid(MPI_Comm comm, const int n[3], const int lo[3], const int hi[3],
-                   const double boxlo[3], const double prd[3]) :
-    comm_(comm)
+void VoidGrid::reset(const int n[3], const int lo[3], const int hi[3], const double boxlo[3],
+                     const double prd[3])
 {
   int64_t nlocal = 1;
   for (int d = 0; d < 3; d++) {
@@ -215,6 +211,19 @@ void VoidGrid::mark_sphere(const double *x, double r)
 
 /* ---------------------------------------------------------------------- */
 
+double VoidGrid::memory_usage() const
+{
+  double bytes = filled_.capacity() * sizeof(unsigned char) + label_.capacity() * sizeof(int64_t);
+  bytes += cell_nodes_.capacity() * sizeof(WindingNode);
+  bytes += (root_label_.capacity() + component_size_.capacity()) * sizeof(int64_t);
+  bytes += label_winding_.capacity() * sizeof(std::array<int32_t, 3>);
+  for (int d = 0; d < 3; d++)
+    bytes += gapsq_[d].capacity() * sizeof(double) + offset_[d].capacity() * sizeof(int);
+  return bytes;
+}
+
+/* ---------------------------------------------------------------------- */
+
 bool VoidGrid::folded_image(const double *x) const
 {
   for (int d = 0; d < 3; d++)
@@ -259,7 +268,7 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
 
   // 1. components inside my brick
   const int64_t nlocal = static_cast<int64_t>(filled_.size());
-  WindingSets<DenseNodes> cells(nlocal);
+  WindingSets<DenseNodes> cells(cell_nodes_, nlocal);
   for (int k = lo_[2]; k <= hi_[2]; k++)
     for (int j = lo_[1]; j <= hi_[1]; j++)
       for (int i = lo_[0]; i <= hi_[0]; i++) {
@@ -278,8 +287,10 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
 
   // local label of a component: the smallest global index of its subcells;
   // reference copy of a component: the copy of that subcell
-  std::vector<int64_t> root_label(nlocal, -1);
-  std::vector<Winding> label_winding(nlocal);
+  std::vector<int64_t> &root_label = root_label_;
+  std::vector<Winding> &label_winding = label_winding_;
+  root_label.assign(nlocal, -1);
+  label_winding.resize(nlocal);
   label_.assign(nlocal, -1);
   int64_t nvoid_local = 0;
   for (int k = lo_[2]; k <= hi_[2]; k++)
@@ -337,7 +348,8 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
 
   // 3. size of every void and whether it percolates: (label, count,
   // percolates) of my components after the merge, summed over ranks
-  std::vector<int64_t> component_size(nlocal, 0);
+  std::vector<int64_t> &component_size = component_size_;
+  component_size.assign(nlocal, 0);
   for (int64_t c = 0; c < nlocal; c++)
     if (!filled_[c]) component_size[cells.find(c)]++;
   struct Part {

@@ -19,11 +19,20 @@
 
 #include <mpi.h>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
 namespace LAMMPS_NS {
 namespace GranularCohesive {
+
+  // element of the union-find of void_grid.cpp: its parent, the box image of
+  // its copy relative to the parent's copy, whether its set percolates
+  struct WindingNode {
+    int64_t parent;
+    std::array<int32_t, 3> up;
+    bool percolates;
+  };
 
   class VoidGrid {
    public:
@@ -37,10 +46,13 @@ namespace GranularCohesive {
       int64_t npercolating;        // voids that wrap around the periodic box
     };
 
-    // n: subcells per dimension; lo, hi: first and last index of my brick;
-    // boxlo, prd: the periodic box
-    VoidGrid(MPI_Comm comm, const int n[3], const int lo[3], const int hi[3], const double boxlo[3],
-             const double prd[3]);
+    explicit VoidGrid(MPI_Comm comm) : comm_(comm) {}
+
+    // start an evaluation on an empty grid: n subcells per dimension; lo, hi:
+    // first and last index of my brick; boxlo, prd: the periodic box.  The
+    // buffers keep their memory from one evaluation to the next.
+    void reset(const int n[3], const int lo[3], const int hi[3], const double boxlo[3],
+               const double prd[3]);
 
     // mark the subcells of my brick that a sphere of radius r at x intersects;
     // x may lie outside the box.  Along a dimension my brick spans entirely
@@ -58,6 +70,9 @@ namespace GranularCohesive {
     // after label(): the void label of each subcell of my brick, -1 if filled,
     // x fastest, then y, then z
     const std::vector<int64_t> &labels() const { return label_; }
+    // bytes held by the buffers
+    double memory_usage() const;
+
     int64_t local_index(int i, int j, int k) const
     {
       return (static_cast<int64_t>(k - lo_[2]) * size_[1] + (j - lo_[1])) * size_[0] + (i - lo_[0]);
@@ -72,6 +87,10 @@ namespace GranularCohesive {
     // mark_sphere's per-dimension tables: squared distances, brick indices
     std::vector<double> gapsq_[3];
     std::vector<int> offset_[3];
+    // label()'s per-subcell work arrays
+    std::vector<WindingNode> cell_nodes_;
+    std::vector<int64_t> root_label_, component_size_;
+    std::vector<std::array<int32_t, 3>> label_winding_;
     std::vector<int64_t> label_;
 
     int64_t global_index(int i, int j, int k) const
