@@ -189,9 +189,14 @@ void VoidGrid::mark_sphere(const double *x, double r)
     for (int i = first[d]; i <= last[d]; i++) {
       const double cell_lo = boxlo_[d] + i * h_[d];
       const double cell_hi = cell_lo + h_[d];
-      const double g = (x[d] < cell_lo) ? cell_lo - x[d] : (x[d] > cell_hi ? x[d] - cell_hi : 0.0);
+      const double g = std::max(0.0, std::max(cell_lo - x[d], x[d] - cell_hi));
       gapsq_[d][i - first[d]] = g * g;
-      offset_[d][i - first[d]] = spans_[d] ? ((i % n_[d]) + n_[d]) % n_[d] - lo_[d] : i - lo_[d];
+      int folded = i;    // a sphere reaches at most a few boxes away: no division
+      if (spans_[d]) {
+        while (folded < 0) folded += n_[d];
+        while (folded >= n_[d]) folded -= n_[d];
+      }
+      offset_[d][i - first[d]] = folded - lo_[d];
     }
   }
   const double rsq = r * r;
@@ -204,7 +209,7 @@ void VoidGrid::mark_sphere(const double *x, double r)
       unsigned char *row =
           &filled_[(static_cast<int64_t>(offset_[2][k]) * size_[1] + offset_[1][j]) * size_[0]];
       for (int i = 0; i <= last[0] - first[0]; i++)
-        if (gyz + gapsq_[0][i] < rsq) row[offset_[0][i]] = 1;
+        row[offset_[0][i]] |= static_cast<unsigned char>(gyz + gapsq_[0][i] < rsq);    // no branch
     }
   }
 }
