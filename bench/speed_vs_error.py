@@ -141,12 +141,20 @@ def main():
     print(f"# seed scatter of phi at dt {recommended:g} over {len(phis)} seeds: {scatter:.2e} "
           f"(mean {np.mean(phis):.5f})")
 
+    plot(dts, errors, walls, scatter, args.plot)
+    print(f"# plot: {args.plot}")
+    return 0
+
+
+def plot(dts, errors, walls, scatter, path):
+    """Errors against dt (zero errors are left out) and wall time against dt."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     figure, (left, right) = plt.subplots(1, 2, figsize=(10, 4.2))
     for label, values in errors.items():
-        left.plot(dts, np.maximum(values, 1e-12), "o-", label=label)
+        shown = np.asarray(values) > 0
+        left.plot(np.asarray(dts)[shown], np.asarray(values)[shown], "o-", label=label)
     left.axhline(scatter, color="grey", ls=":", label="phi: seed scatter")
     left.set_xscale("log")
     left.set_yscale("log")
@@ -159,10 +167,9 @@ def main():
     right.set_xlabel("dt")
     right.set_ylabel("wall s per time unit (settling)")
     figure.tight_layout()
-    os.makedirs(os.path.dirname(os.path.abspath(args.plot)), exist_ok=True)
-    figure.savefig(args.plot, dpi=120)
-    print(f"# plot: {args.plot}")
-    return 0
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    figure.savefig(path, dpi=120)
+    plt.close(figure)
 
 
 if __name__ == "__main__":
