@@ -15,6 +15,15 @@
 
 #include <cmath>
 
+// The contact loop of pair granular/rognon is compiled once per combination
+// of terms; in functions that large GCC stops inlining these helpers unless
+// told to.
+#if defined(__GNUC__)
+#define GC_INLINE inline __attribute__((always_inline))
+#else
+#define GC_INLINE inline
+#endif
+
 namespace LAMMPS_NS {
 namespace GranularCohesive {
 
@@ -27,24 +36,24 @@ namespace GranularCohesive {
   ------------------------------------------------------------------------- */
 
   // elastic + cohesive force in contact (delta >= 0); a = sqrt(R_eff delta)
-  inline double rognon_contact_force(double kn, double a, double delta, double fc)
+  GC_INLINE double rognon_contact_force(double kn, double a, double delta, double fc)
   {
     return kn * a * delta - fc;
   }
 
   // cohesive force across a gap (-range < delta < 0): falls linearly to zero at gap = range
-  inline double rognon_gap_force(double fc, double range, double delta)
+  GC_INLINE double rognon_gap_force(double fc, double range, double delta)
   {
     return -fc * (1.0 + delta / range);
   }
 
   // potential energy with F = dU/d(delta), continuous, zero for delta <= -range
-  inline double rognon_contact_energy(double kn, double a, double delta, double fc, double range)
+  GC_INLINE double rognon_contact_energy(double kn, double a, double delta, double fc, double range)
   {
     return 0.4 * kn * a * delta * delta - fc * delta - 0.5 * fc * range;
   }
 
-  inline double rognon_gap_energy(double fc, double range, double delta)
+  GC_INLINE double rognon_gap_energy(double fc, double range, double delta)
   {
     return -fc * (delta + 0.5 * delta * delta / range) - 0.5 * fc * range;
   }
@@ -59,12 +68,12 @@ namespace GranularCohesive {
      vector helpers on double[3]
   ------------------------------------------------------------------------- */
 
-  inline double dot3(const double *a, const double *b)
+  GC_INLINE double dot3(const double *a, const double *b)
   {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
   }
 
-  inline void cross3(const double *a, const double *b, double *c)
+  GC_INLINE void cross3(const double *a, const double *b, double *c)
   {
     c[0] = a[1] * b[2] - a[2] * b[1];
     c[1] = a[2] * b[0] - a[0] * b[2];
@@ -73,8 +82,9 @@ namespace GranularCohesive {
 
   // relative velocity of the surfaces at the contact point, tangent part:
   // v_tr = v_t - (R_i w_i + R_j w_j) x n, with v_t = v_r - (v_r . n) n
-  inline void contact_sliding_velocity(const double *vr, double vnn, const double *n, double radi,
-                                       const double *wi, double radj, const double *wj, double *vtr)
+  GC_INLINE void contact_sliding_velocity(const double *vr, double vnn, const double *n,
+                                          double radi, const double *wi, double radj,
+                                          const double *wj, double *vtr)
   {
     const double wr[3] = {radi * wi[0] + radj * wj[0], radi * wi[1] + radj * wj[1],
                           radi * wi[2] + radj * wj[2]};
@@ -102,8 +112,9 @@ namespace GranularCohesive {
      returns true when the force sits at the Coulomb limit
   ------------------------------------------------------------------------- */
 
-  inline bool spring_dashpot_slider(double *spring, const double *n, const double *rate, double k,
-                                    double g, double fcrit, double dt, bool update, double *force)
+  GC_INLINE bool spring_dashpot_slider(double *spring, const double *n, const double *rate,
+                                       double k, double g, double fcrit, double dt, bool update,
+                                       double *force)
   {
     if (update) {
       // rotate the spring into the current tangent plane, keeping its length
@@ -157,8 +168,8 @@ namespace GranularCohesive {
      moment.  The angle is reset to carry the elastic part of the moment.
   ------------------------------------------------------------------------- */
 
-  inline bool angular_spring_dashpot_slider(double &angle, double rate, double k, double g,
-                                            double mcrit, double dt, bool update, double &moment)
+  GC_INLINE bool angular_spring_dashpot_slider(double &angle, double rate, double k, double g,
+                                               double mcrit, double dt, bool update, double &moment)
   {
     if (update) angle += rate * dt;
     const double damping = -g * rate;

@@ -561,9 +561,9 @@ double PairGranularRognon::effective_mass(int i, int j) const
 ------------------------------------------------------------------------- */
 
 template <int COHESION>
-void PairGranularRognon::touching_contact(int i, int j, const Param &p, double delx, double dely,
-                                          double delz, double rsq, double radi, double radj,
-                                          Contact &c) const
+GC_INLINE void PairGranularRognon::touching_contact(int i, int j, const Param &p, double delx,
+                                                    double dely, double delz, double rsq,
+                                                    double radi, double radj, Contact &c) const
 {
   const double r = sqrt(rsq);
   if (r == 0.0)
