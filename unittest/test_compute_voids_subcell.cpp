@@ -56,6 +56,17 @@ std::string filled_but(int L, double r, const std::vector<std::array<int, 3>> &h
   return commands + fmt::format("set group all diameter {}\n", 2 * r);
 }
 
+// the vector of "compute v all voids/subcell KEYWORDS" for an 8^3 box full of
+// small cores, one per unit subcell, with the listed subcells left empty
+std::vector<double> lattice_voids(const std::vector<std::array<int, 3>> &holes,
+                                  const std::string &keywords = "")
+{
+  Lammps lmp;
+  lmp.commands(empty_box(8, 8, 8) + filled_but(8, 0.2, holes) + "compute v all voids/subcell " +
+               keywords + "\nrun 0 post no");
+  return voids_vector(lmp, "v");
+}
+
 /* ----------------------------------------------------------------------
    reference: every subcell against every particle image, then a flood fill
    in unwrapped coordinates: a void percolates when the fill reaches one of
@@ -182,10 +193,7 @@ TEST(VoidsConstructed, OneCavityOfKnownSize)
   for (int k = 2; k < 5; k++)
     for (int j = 2; j < 5; j++)
       for (int i = 2; i < 5; i++) holes.push_back({i, j, k});
-  Lammps lmp;
-  lmp.commands(empty_box(8, 8, 8) + filled_but(8, 0.2, holes) +
-               "compute v all voids/subcell\nrun 0 post no");
-  auto v = voids_vector(lmp, "v");
+  auto v = lattice_voids(holes);
   EXPECT_DOUBLE_EQ(v[NVC], 27.0);
   EXPECT_DOUBLE_EQ(v[NDV], 1.0);
   EXPECT_DOUBLE_EQ(v[LARGEST], 27.0);
@@ -235,12 +243,8 @@ TEST(VoidsConstructed, DumpGridWritesTheVoidLabelOfEverySubcell)
 
 TEST(VoidsConstructed, CavitiesJoinedThroughThePeriodicBoundaryAreOneVoid)
 {
-  // three holes on each side of the x boundary, same y and z
-  Lammps lmp;
-  lmp.commands(empty_box(8, 8, 8) +
-               filled_but(8, 0.2, {{0, 3, 3}, {1, 3, 3}, {2, 3, 3}, {7, 3, 3}, {6, 3, 3}}) +
-               "compute v all voids/subcell threshold 5\nrun 0 post no");
-  auto v = voids_vector(lmp, "v");
+  // three holes on one side of the x boundary, two on the other, same y and z
+  auto v = lattice_voids({{0, 3, 3}, {1, 3, 3}, {2, 3, 3}, {7, 3, 3}, {6, 3, 3}}, "threshold 5");
   EXPECT_DOUBLE_EQ(v[NVC], 5.0);
   EXPECT_DOUBLE_EQ(v[NDV], 1.0);
   EXPECT_DOUBLE_EQ(v[LARGEST], 5.0);
@@ -263,34 +267,27 @@ TEST(VoidsConstructed, ChannelsThroughTheBoxPercolate)
     a.insert(a.end(), b.begin(), b.end());
     return a;
   };
-  auto vectors = [&](const std::vector<std::array<int, 3>> &holes, int connectivity) {
-    Lammps lmp;
-    lmp.commands(
-        empty_box(8, 8, 8) + filled_but(8, 0.2, holes) +
-        fmt::format("compute v all voids/subcell connectivity {}\nrun 0 post no", connectivity));
-    return voids_vector(lmp, "v");
-  };
-  EXPECT_DOUBLE_EQ(vectors(straight, 6)[NPERCOLATING], 1.0);
-  EXPECT_DOUBLE_EQ(vectors(joined(straight, staircase), 6)[NPERCOLATING], 2.0);
-  EXPECT_DOUBLE_EQ(vectors(joined(straight, staircase), 6)[NDV], 2.0);
+  EXPECT_DOUBLE_EQ(lattice_voids(straight)[NPERCOLATING], 1.0);
+  const auto both = lattice_voids(joined(straight, staircase));
+  EXPECT_DOUBLE_EQ(both[NPERCOLATING], 2.0);
+  EXPECT_DOUBLE_EQ(both[NDV], 2.0);
   // one subcell less and the straight channel is a closed void of 7 subcells
   auto blocked = straight;
   blocked.pop_back();
-  EXPECT_DOUBLE_EQ(vectors(blocked, 6)[NPERCOLATING], 0.0);
-  EXPECT_DOUBLE_EQ(vectors(blocked, 6)[LARGEST], 7.0);
-  EXPECT_DOUBLE_EQ(vectors(diagonal, 6)[NPERCOLATING], 0.0);
-  EXPECT_DOUBLE_EQ(vectors(diagonal, 26)[NPERCOLATING], 1.0);
+  const auto closed = lattice_voids(blocked);
+  EXPECT_DOUBLE_EQ(closed[NPERCOLATING], 0.0);
+  EXPECT_DOUBLE_EQ(closed[LARGEST], 7.0);
+  EXPECT_DOUBLE_EQ(lattice_voids(diagonal)[NPERCOLATING], 0.0);
+  EXPECT_DOUBLE_EQ(lattice_voids(diagonal, "connectivity 26")[NPERCOLATING], 1.0);
 }
 
 TEST(VoidsConstructed, DiagonalChainIsConnectedOnlyWith26Neighbors)
 {
-  Lammps lmp;
-  lmp.commands(empty_box(8, 8, 8) + filled_but(8, 0.2, {{1, 1, 1}, {2, 2, 2}, {3, 3, 3}}) +
-               "compute v6 all voids/subcell\n"
-               "compute v26 all voids/subcell connectivity 26\nrun 0 post no");
-  EXPECT_DOUBLE_EQ(voids_vector(lmp, "v6")[NDV], 3.0);
-  EXPECT_DOUBLE_EQ(voids_vector(lmp, "v26")[NDV], 1.0);
-  EXPECT_DOUBLE_EQ(voids_vector(lmp, "v26")[LARGEST], 3.0);
+  const std::vector<std::array<int, 3>> chain = {{1, 1, 1}, {2, 2, 2}, {3, 3, 3}};
+  EXPECT_DOUBLE_EQ(lattice_voids(chain)[NDV], 3.0);
+  const auto v26 = lattice_voids(chain, "connectivity 26");
+  EXPECT_DOUBLE_EQ(v26[NDV], 1.0);
+  EXPECT_DOUBLE_EQ(v26[LARGEST], 3.0);
 }
 
 TEST(VoidsConstructed, NonIntegerBoxAndSubcellSize)

@@ -34,8 +34,8 @@ enum { FV, NVC, NC, NDV, NSTRUCT, LARGEST, STRUCT_FRACTION, NPERCOLATING, NVALUE
 ------------------------------------------------------------------------- */
 
 ComputeVoidsSubcell::ComputeVoidsSubcell(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), subcell(1.0), threshold(10), connectivity(6), reach(0.0),
-    grid3d(nullptr), label3d(nullptr), labels_step(-1), void_grid(nullptr)
+    Compute(lmp, narg, arg), subcell(1.0), threshold(10), connectivity(6), grid3d(nullptr),
+    label3d(nullptr), labels_step(-1), void_grid(nullptr)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -145,7 +145,7 @@ void ComputeVoidsSubcell::init()
   double side = 0.0;
   for (int d = 0; d < 3; d++) side = std::max(side, domain->prd[d] / n[d]);
   // subcells grow by less than a factor 2 while the box shrinks
-  reach = maxrad_all + 2.0 * side + neighbor->skin;
+  const double reach = maxrad_all + 2.0 * side + neighbor->skin;
 
   const bool split = (comm->procgrid[0] > 1) || (comm->procgrid[1] > 1) || (comm->procgrid[2] > 1);
   if (split && (comm->cutghostuser < reach)) {

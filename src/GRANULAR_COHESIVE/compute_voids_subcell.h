@@ -36,7 +36,6 @@ class ComputeVoidsSubcell : public Compute {
   double subcell;      // requested subcell side
   int threshold;       // subcells of a structural void
   int connectivity;    // 6 or 26
-  double reach;        // ghost cutoff needed to see every core touching my subcells
 
   // the grid of the per-subcell void labels, set up for the box at the start
   // of a run (dump grid needs one grid size for the whole run)

@@ -43,32 +43,30 @@ Winding unpack(int64_t packed)
           static_cast<int32_t>((packed & WINDING_MASK) - WINDING_BIAS)};
 }
 
-using SetNode = WindingNode;
-
 // elements 0 .. n-1 (the subcells of a brick), in a buffer kept by the caller
 class DenseNodes {
  public:
-  DenseNodes(std::vector<SetNode> &nodes, int64_t n) : nodes_(nodes)
+  DenseNodes(std::vector<WindingNode> &nodes, int64_t n) : nodes_(nodes)
   {
     nodes_.resize(n);
     for (int64_t a = 0; a < n; a++) nodes_[a] = {a, {0, 0, 0}, false};
   }
-  SetNode &node(int64_t a) { return nodes_[a]; }
+  WindingNode &node(int64_t a) { return nodes_[a]; }
 
  private:
-  std::vector<SetNode> &nodes_;
+  std::vector<WindingNode> &nodes_;
 };
 
 // arbitrary int64 keys (void labels), created when first used
 class SparseNodes {
  public:
-  SetNode &node(int64_t a)
+  WindingNode &node(int64_t a)
   {
-    return nodes_.try_emplace(a, SetNode{a, {0, 0, 0}, false}).first->second;
+    return nodes_.try_emplace(a, WindingNode{a, {0, 0, 0}, false}).first->second;
   }
 
  private:
-  std::unordered_map<int64_t, SetNode> nodes_;
+  std::unordered_map<int64_t, WindingNode> nodes_;
 };
 
 // Union-find whose elements know the image of their copy relative to their
@@ -91,7 +89,7 @@ template <typename Nodes> class WindingSets : public Nodes {
     }
     Winding rest = w;    // path compression: the path hangs from the root
     while (a != root) {
-      SetNode &n = node(a);
+      WindingNode &n = node(a);
       const int64_t next = n.parent;
       const Winding up = n.up;
       n.parent = root;
@@ -122,7 +120,6 @@ template <typename Nodes> class WindingSets : public Nodes {
     node(root).percolates = node(root).percolates || node(child).percolates;
   }
   bool percolates(int64_t a) { return node(find(a)).percolates; }
-  void set_percolates(int64_t a) { node(find(a)).percolates = true; }
 };
 
 // every rank's vector of int64, concatenated, on every rank
@@ -262,6 +259,15 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
       image[d][i + 1] = (i < 0) ? -1 : (i >= n_[d] ? 1 : 0);
     }
   }
+  // the neighbor of subcell (i, j, k) at offset o, wrapped into the grid, and
+  // the box image of the neighbor's copy next to the subcell's
+  auto neighbor = [&](int i, int j, int k, const std::array<int, 3> &o, int &ni, int &nj,
+                      int &nk) -> Winding {
+    ni = wrapped[0][i + o[0] + 1];
+    nj = wrapped[1][j + o[1] + 1];
+    nk = wrapped[2][k + o[2] + 1];
+    return {image[0][i + o[0] + 1], image[1][j + o[1] + 1], image[2][k + o[2] + 1]};
+  };
   // a subcell can have a neighbor on another rank only on a face of my brick
   // along a dimension that my brick does not span entirely
   auto on_shared_face = [&](int i, int j, int k) {
@@ -280,22 +286,22 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
         const int64_t c = local_index(i, j, k);
         if (filled_[c]) continue;
         for (const auto &o : offsets) {
-          const int ni = wrapped[0][i + o[0] + 1], nj = wrapped[1][j + o[1] + 1],
-                    nk = wrapped[2][k + o[2] + 1];
+          int ni, nj, nk;
+          const Winding shift = neighbor(i, j, k, o, ni, nj, nk);
           if (!mine(ni, nj, nk)) continue;
           const int64_t nc = local_index(ni, nj, nk);
-          if (filled_[nc]) continue;
-          cells.unite(c, nc,
-                      {image[0][i + o[0] + 1], image[1][j + o[1] + 1], image[2][k + o[2] + 1]});
+          if (!filled_[nc]) cells.unite(c, nc, shift);
         }
       }
 
   // local label of a component: the smallest global index of its subcells;
-  // reference copy of a component: the copy of that subcell
+  // reference copy of a component: the copy of that subcell; its size
   std::vector<int64_t> &root_label = root_label_;
   std::vector<Winding> &label_winding = label_winding_;
+  std::vector<int64_t> &component_size = component_size_;
   root_label.assign(nlocal, -1);
   label_winding.resize(nlocal);
+  component_size.assign(nlocal, 0);
   label_.assign(nlocal, -1);
   int64_t nvoid_local = 0;
   for (int k = lo_[2]; k <= hi_[2]; k++)
@@ -306,6 +312,7 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
         nvoid_local++;
         Winding w;
         const int64_t r = cells.find(c, w);
+        component_size[r]++;
         const int64_t g = global_index(i, j, k);
         if (root_label[r] < 0 || g < root_label[r]) {
           root_label[r] = g;
@@ -340,11 +347,10 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
     const int j = static_cast<int>((g / n_[0]) % n_[1]);
     const int k = static_cast<int>(g / (static_cast<int64_t>(n_[0]) * n_[1]));
     for (const auto &o : offsets) {
-      const auto it = face_at.find(global_index(wrapped[0][i + o[0] + 1], wrapped[1][j + o[1] + 1],
-                                                wrapped[2][k + o[2] + 1]));
+      int ni, nj, nk;
+      const Winding shift = neighbor(i, j, k, o, ni, nj, nk);
+      const auto it = face_at.find(global_index(ni, nj, nk));
       if (it == face_at.end()) continue;
-      const Winding shift = {image[0][i + o[0] + 1], image[1][j + o[1] + 1],
-                             image[2][k + o[2] + 1]};
       // neighbor label's copy relative to my label's copy
       const Winding d = unpack(faces[m + 2]) + shift - unpack(faces[it->second + 2]);
       voids.unite(faces[m + 1], faces[it->second + 1], d);
@@ -353,10 +359,6 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
 
   // 3. size of every void and whether it percolates: (label, count,
   // percolates) of my components after the merge, summed over ranks
-  std::vector<int64_t> &component_size = component_size_;
-  component_size.assign(nlocal, 0);
-  for (int64_t c = 0; c < nlocal; c++)
-    if (!filled_[c]) component_size[cells.find(c)]++;
   struct Part {
     int64_t size = 0;
     bool percolates = false;
