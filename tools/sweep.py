@@ -91,10 +91,11 @@ class Run:
         return True
 
     def result(self):
-        settled = self.table().settled()
+        table = self.table()
+        settled = table.settled()
         wall = self.folder / "wall_s"
         return {"model": self.model, "tau_ramp": self.tau, "seed": self.seed,
-                "n": int(self.table().meta["n"]), "hold": self.hold,
+                "n": int(table.meta["n"]), "hold": self.hold,
                 "phi_settled": settled["phi"], "f_v": settled["f_v"], "N_dv": settled["N_dv"],
                 "N_structural": settled["N_structural"], "largest": settled["largest"],
                 "wall_s": float(wall.read_text()) if wall.exists() else float("nan")}
