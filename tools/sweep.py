@@ -8,10 +8,16 @@ interrupted sweep resumes where it stopped (unfinished runs start over).
 Progress is printed every --every seconds; the results are written to
 OUT/results.tsv.
 
+--grid NAME V1 V2 ... (repeatable) runs every combination of the listed
+values of in.settle variables as well: each combination is a sweep folder of
+its own, OUT/NAME=V1,NAME2=W1/, and results.tsv gets a column per NAME.
+
   tools/sweep.py --models 1 2 3 4 --tau 100 1000 10000 --n 2000 --jobs 2
+  tools/sweep.py --models 2 4 --tau 100 --grid gc_damp 5 20 200 --seeds 1 2
 """
 
 import argparse
+import itertools
 import os
 import pathlib
 import subprocess
@@ -30,26 +36,31 @@ def run_name(model, tau, seed):
     return f"model{model}_tau{tau:g}_seed{seed}".replace("+", "")
 
 
+def grid_folder(point):
+    """{'gc_damp': '5', 'pdamp': '20'} -> 'gc_damp=5,pdamp=20' ('' for no grid)."""
+    return ",".join(f"{name}={value}".replace(" ", "_") for name, value in point.items())
+
+
 class Run:
     """One settling run of the sweep."""
 
-    def __init__(self, args, model, tau, seed):
-        self.model, self.tau, self.seed = model, tau, seed
-        self.folder = args.out / run_name(model, tau, seed)
+    def __init__(self, args, model, tau, seed, point):
+        self.model, self.tau, self.seed, self.point = model, tau, seed, point
+        self.folder = args.out / grid_folder(point) / run_name(model, tau, seed)
         self.table_path = self.folder / "settle.dat"
-        self.hold = args.hold
         self.process = None
         self.started = None
+        # --var and grid values take the place of the defaults (a grid of hold values)
+        variables = {"potentials": str(ROOT / "potentials"), "model": str(model),
+                     "tau": f"{tau:g}", "seed": str(seed), "n": str(args.n),
+                     "hold": f"{args.hold:g}", "dt": f"{args.dt:g}", **dict(args.var), **point}
+        self.hold = float(variables["hold"])
         self.command = []
         if args.np > 1:
             self.command += ["mpirun", "-np", str(args.np), "--oversubscribe"]
         self.command += [str(args.lmp), "-in", str(ROOT / "examples/settling/in.settle"),
-                         "-log", "log.settle", "-screen", "none",
-                         "-var", "potentials", str(ROOT / "potentials"),
-                         "-var", "model", str(model), "-var", "tau", f"{tau:g}",
-                         "-var", "seed", str(seed), "-var", "n", str(args.n),
-                         "-var", "hold", f"{args.hold:g}", "-var", "dt", f"{args.dt:g}"]
-        for name, value in args.var:
+                         "-log", "log.settle", "-screen", "none"]
+        for name, value in variables.items():
             self.command += ["-var", name, value]
 
     def table(self):
@@ -85,7 +96,7 @@ class Run:
         wall = time.time() - self.started
         (self.folder / "wall_s").write_text(f"{wall:.1f}\n")
         if self.process.returncode != 0 or not self.done():
-            sys.stderr.write(f"sweep: {self.folder.name} failed (exit {self.process.returncode}); "
+            sys.stderr.write(f"sweep: {self.folder} failed (exit {self.process.returncode}); "
                              f"see {self.folder / 'log.settle'}\n{stderr.decode(errors='replace')}")
             return False
         return True
@@ -94,27 +105,38 @@ class Run:
         table = self.table()
         settled = table.settled()
         wall = self.folder / "wall_s"
-        return {"model": self.model, "tau_ramp": self.tau, "seed": self.seed,
+        return {**self.point, "model": self.model, "tau_ramp": self.tau, "seed": self.seed,
                 "n": int(table.meta["n"]), "hold": self.hold,
                 "phi_settled": settled["phi"], "f_v": settled["f_v"], "N_dv": settled["N_dv"],
                 "N_structural": settled["N_structural"], "largest": settled["largest"],
                 "wall_s": float(wall.read_text()) if wall.exists() else float("nan")}
 
 
-def write_results(path, runs):
+def write_results(path, runs, grid_names=()):
     rows = [run.result() for run in runs if run.done()]
+    columns = (*grid_names, *RESULT_COLUMNS)
     with open(path, "w", encoding="utf-8") as handle:
-        handle.write("\t".join(RESULT_COLUMNS) + "\n")
-        for row in sorted(rows, key=lambda r: (r["model"], r["tau_ramp"], r["seed"])):
-            handle.write("\t".join(f"{row[c]:g}" for c in RESULT_COLUMNS) + "\n")
+        handle.write("\t".join(columns) + "\n")
+        for row in sorted(rows, key=lambda r: tuple(str(r[c]) for c in grid_names)
+                          + (r["model"], r["tau_ramp"], r["seed"])):
+            handle.write("\t".join(row[c] if isinstance(row[c], str) else f"{row[c]:g}"
+                                    for c in columns) + "\n")
     return rows
 
 
+def number_or_text(word):
+    try:
+        return float(word)
+    except ValueError:
+        return word
+
+
 def read_results(path):
-    """results.tsv -> list of dicts of floats."""
+    """results.tsv -> list of dicts (numbers as floats, other grid values as text)."""
     with open(path, encoding="utf-8") as handle:
-        header = handle.readline().split()
-        return [dict(zip(header, map(float, line.split()))) for line in handle if line.strip()]
+        header = handle.readline().rstrip("\n").split("\t")
+        return [dict(zip(header, map(number_or_text, line.rstrip("\n").split("\t"))))
+                for line in handle if line.strip()]
 
 
 def parse_args(argv):
@@ -130,6 +152,9 @@ def parse_args(argv):
     parser.add_argument("--dt", type=float, default=0.01)
     parser.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
                         help="further -var for in.settle (e.g. gc_Fc 0.02); repeatable")
+    parser.add_argument("--grid", nargs="+", action="append", default=[],
+                        metavar=("NAME", "V"), help="an in.settle variable and the values to sweep "
+                        "it over (e.g. gc_damp 5 20 200); repeatable: every combination")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
                         help="runs at the same time")
     parser.add_argument("--np", type=int, default=1, help="MPI ranks per run")
@@ -141,13 +166,24 @@ def parse_args(argv):
         parser.error("--jobs, --np, --n, --hold and --dt must be positive")
     if any(tau <= 0 for tau in args.tau):
         parser.error("--tau values must be positive")
+    if any(len(grid) < 2 for grid in args.grid):
+        parser.error("--grid takes a variable name and at least one value")
+    names = [grid[0] for grid in args.grid] + [name for name, _ in args.var]
+    if len(set(names)) != len(names):
+        parser.error("a variable is given twice in --grid / --var")
+    if set(names) & {"model", "tau", "seed", "n"}:
+        parser.error("model, tau, seed and n have options of their own (--models, --tau, ...)")
     args.out = args.out.resolve()
     return args
 
 
 def main(argv=None):
     args = parse_args(argv)
-    runs = [Run(args, m, t, s) for m in args.models for t in args.tau for s in args.seeds]
+    grid_names = [grid[0] for grid in args.grid]
+    points = [dict(zip(grid_names, values))
+              for values in itertools.product(*(grid[1:] for grid in args.grid))]
+    runs = [Run(args, m, t, s, p) for p in points for m in args.models for t in args.tau
+            for s in args.seeds]
     todo = [run for run in runs if not run.done()]
     print(f"sweep: {len(runs)} runs, {len(runs) - len(todo)} done already, in {args.out}",
           flush=True)
@@ -165,16 +201,16 @@ def main(argv=None):
             failed += not run.finish()
             if run.done():
                 settled = run.table().settled()
-                print(f"sweep: finished {run.folder.name}: phi {settled['phi']:.4f} "
+                print(f"sweep: finished {run.folder.relative_to(args.out)}: phi {settled['phi']:.4f} "
                       f"f_v {settled['f_v']:.4f} N_dv {settled['N_dv']:g} "
                       f"structural {settled['N_structural']:g}", flush=True)
-            write_results(args.out / "results.tsv", runs)
+            write_results(args.out / "results.tsv", runs, grid_names)
         if active and time.time() - last_report >= args.every:
             last_report = time.time()
-            print("sweep: running " + ", ".join(f"{r.folder.name} {100 * r.progress():.0f}%"
+            print("sweep: running " + ", ".join(f"{r.folder.relative_to(args.out)} {100 * r.progress():.0f}%"
                                                 for r in active) + f"; {len(todo)} waiting",
                   flush=True)
-    rows = write_results(args.out / "results.tsv", runs)
+    rows = write_results(args.out / "results.tsv", runs, grid_names)
     print(f"sweep: {len(rows)} of {len(runs)} runs in {args.out / 'results.tsv'}", flush=True)
     return 1 if failed else 0
 

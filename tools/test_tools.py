@@ -13,6 +13,7 @@ import numpy as np
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import gc_analysis  # noqa: E402
 import plots  # noqa: E402
+import sensitivity  # noqa: E402
 import sweep  # noqa: E402
 
 PAPER = gc_analysis.PAPER_MODEL4
@@ -167,10 +168,12 @@ class SweepAndPlotsTest(unittest.TestCase):
             labels[1, 1, 1:] = 21
             test_tools.write_grid(pathlib.Path("settle.voids.grid"), labels)
             phi = 0.6 if var["model"] != "4" else 0.45 - 0.01 * np.log10(tau)
+            phi += 1e-5 * float(var.get("gc_damp", 0)) + 0.01 * (var.get("gc_fncrit") == "net")
+            phi += 1e-3 * (int(var["seed"]) % 7)
             test_tools.write_table(pathlib.Path("settle.dat"), model=int(var["model"]),
                                    tau=tau, hold=float(var["hold"]), phi_end=phi)
             with open("{self.path}/calls", "a") as calls:
-                calls.write(var["model"] + " " + var["tau"] + "\\n")
+                calls.write(var["model"] + " " + var["tau"] + " " + var["hold"] + "\\n")
             """))
         self.fake.chmod(self.fake.stat().st_mode | stat.S_IEXEC)
 
@@ -192,8 +195,8 @@ class SweepAndPlotsTest(unittest.TestCase):
         calls = (self.path / "calls").read_text().split("\n")
         self.assertEqual(len([c for c in calls if c]), 10, "finished runs were run again")
         model4 = sorted((r["tau_ramp"], r["phi_settled"]) for r in rows if r["model"] == 4)
-        self.assertAlmostEqual(model4[0][1], 0.43, places=5)
-        self.assertAlmostEqual(model4[-1][1], 0.39, places=5)
+        self.assertAlmostEqual(model4[0][1], 0.435, places=5)   # + 0.005 from the seed
+        self.assertAlmostEqual(model4[-1][1], 0.395, places=5)
 
         out = self.path / "figures"
         self.assertEqual(plots.main(["sweep", str(self.path / "sweep"), "--out", str(out)]), 0)
@@ -203,7 +206,55 @@ class SweepAndPlotsTest(unittest.TestCase):
         report = (out / "fit.txt").read_text()
         self.assertIn("fit, phi_inf = 0.135: phi_inf = 0.1350", report)
         self.assertIn("fit, phi_inf free", report)
-        self.assertIn("model 1: tau 100: 0.6000", report)
+        self.assertIn("model 1: tau 100: 0.6050", report)
+
+    def calls(self):
+        return [c for c in (self.path / "calls").read_text().split("\n") if c]
+
+    def test_sweep_grid(self):
+        argv = ["--models", "4", "--tau", "100", "--hold", "50", "--n", "500", "--jobs", "2",
+                "--grid", "gc_damp", "5", "200", "--grid", "gc_fncrit", "shifted", "net",
+                "--lmp", str(self.fake), "--out", str(self.path / "grid"), "--every", "1000"]
+        self.assertEqual(sweep.main(argv), 0)
+        rows = sweep.read_results(self.path / "grid/results.tsv")
+        self.assertEqual(len(rows), 4)
+        point = {(r["gc_damp"], r["gc_fncrit"]): r["phi_settled"] for r in rows}
+        base = 0.45 - 0.02 + 1e-3 * (2231 % 7)
+        self.assertAlmostEqual(point[(5.0, "shifted")], base + 5e-5, places=5)
+        self.assertAlmostEqual(point[(200.0, "net")], base + 2e-3 + 0.01, places=5)
+        table = self.path / "grid/gc_damp=200,gc_fncrit=net/model4_tau100_seed2231/settle.dat"
+        self.assertTrue(table.exists())
+        self.assertEqual(sweep.main(argv), 0)
+        self.assertEqual(len(self.calls()), 4, "finished grid points were run again")
+        with self.assertRaises(SystemExit):
+            sweep.main(argv + ["--var", "gc_damp", "7"])
+        with self.assertRaises(SystemExit):
+            sweep.main(argv + ["--grid", "seed", "1", "2"])
+
+    def test_sensitivity_study(self):
+        out = self.path / "study"
+        argv = ["run", "--knobs", "gc_damp", "gc_fncrit", "hold", "gc_kt", "--models", "3", "4",
+                "--tau", "100", "--seeds", "1", "2", "--hold", "50", "--lmp", str(self.fake),
+                "--out", str(out), "--every", "1000"]
+        self.assertEqual(sensitivity.main(argv), 0)
+        # base: 2 models x 2 seeds; gc_damp 40, 1000: 8; fncrit net (model 4): 2;
+        # hold 15, 150: 8; gc_kt acts in models 2 and 4: 2 values x 2 seeds
+        self.assertEqual(len(self.calls()), 4 + 8 + 2 + 8 + 4)
+        self.assertEqual(sorted({c.split()[2] for c in self.calls()}), ["15", "150", "50"])
+        self.assertEqual(sensitivity.main(argv), 0)
+        self.assertEqual(len(self.calls()), 26, "finished runs were run again")
+        self.assertEqual(sensitivity.main(["report", str(out)]), 0)
+        rows = [line.split("\t") for line in (out / "table.tsv").read_text().splitlines()[1:]]
+        change = {(r[0], r[1], r[2]): float(r[7]) for r in rows}
+        # the base runs leave gc_damp to the parameter set: the stand-in reads 0
+        self.assertAlmostEqual(change[("gc_damp", "1000", "4")], 1e-5 * 1000, places=6)
+        self.assertAlmostEqual(change[("gc_damp", "40", "3")], 1e-5 * 40, places=6)
+        self.assertAlmostEqual(change[("gc_fncrit", "net", "4")], 0.01, places=6)
+        self.assertNotIn(("gc_fncrit", "net", "3"), change)
+        self.assertAlmostEqual(change[("hold", "150", "3")], 0.0, places=6)
+        self.assertGreater((out / "sensitivity.png").stat().st_size, 5000)
+        self.assertEqual(sensitivity.knob_values("gc_kr", sensitivity.base_values(
+            4, {"gc_kt": "100"})["gc_kr"]), ["30", "300"])
 
     def test_plots_of_one_run(self):
         write_table(self.path / "settle.dat")

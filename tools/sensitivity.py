@@ -1,0 +1,221 @@
+#!/usr/bin/python3
+"""Sensitivity of phi_settled to the parameters the paper does not state.
+
+One knob at a time is moved away from the base set (the parameter sets in
+potentials/ and the defaults of examples/settling/in.settle, with any --var
+overrides) while everything else stays at its base value.  Every knob value
+is a tools/sweep.py grid point of its own, in OUT/<knob>/, and the base runs
+are in OUT/base/; a finished run is never run again, so the study resumes.
+
+  tools/sensitivity.py run --out build/sensitivity --tau 100 --seeds 1 2 --n 1000
+  tools/sensitivity.py report build/sensitivity        # table.txt, sensitivity.png
+
+'report' writes, per knob, value and model: the mean phi_settled over seeds,
+its standard error, and the change against the base runs of the same seeds.
+"""
+
+import argparse
+import math
+import pathlib
+import re
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import sweep  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+
+# knob: (what it is, the models it acts in, values as factors of the base value
+# or, for a word-valued knob, the alternatives)
+KNOBS = {
+    "gc_damp": ("normal damping eta_n0", (1, 2, 3, 4), (0.2, 5.0)),
+    "gc_kt": ("sliding stiffness k_t (k_t/k_n)", (2, 4), (0.3, 3.0)),
+    "gc_xgt": ("tangential / normal damping x_gt", (2, 4), (0.2, 2.0)),
+    "gc_kr": ("rolling stiffness k_r", (2, 4), (0.3, 3.0)),
+    "gc_gr": ("rolling damping g_r", (2, 4), (0.1, 10.0)),
+    "gc_twisting": ("twisting model", (2, 4), ("sds 0.3 0.01 0.15",)),
+    "gc_fncrit": ("critical force convention F_n0", (4,), ("shifted", "net")),
+    "gc_Fc": ("pull-off force F_c", (3, 4), (0.3, 3.0)),
+    "gc_D": ("cohesion range D", (3, 4), (0.3, 3.0)),
+    "pdamp": ("barostat damping time", (1, 2, 3, 4), (0.3, 3.0, 10.0)),
+    "ptemp": ("barostat kinetic temperature", (1, 2, 3, 4), (0.1, 10.0)),
+    "ke_stop": ("push-off end: kinetic energy per grain", (2, 3, 4), (0.01, 100.0)),
+    "hold": ("hold after the ramp", (1, 2, 3, 4), (0.3, 3.0)),
+    "phi_init": ("initial packing fraction", (2, 3, 4), (0.4, 3.0)),
+}
+VARIABLE = re.compile(r"^variable\s+(\S+)\s+index\s+(\S+)")
+
+
+def base_values(model, overrides):
+    """The index variables of in.settle and the model's parameter set, with overrides."""
+    values = {}
+    for path in (ROOT / "examples/settling/in.settle",
+                 ROOT / f"potentials/nan_hoy_model{model}.mod"):
+        for line in path.read_text().splitlines():
+            match = VARIABLE.match(line)
+            if match and match.group(1) not in values:
+                values[match.group(1)] = match.group(2)
+    values.update(overrides)
+    for name, value in values.items():       # gc_kr index ${gc_kt}
+        reference = re.fullmatch(r"\$\{(\w+)\}", value)
+        if reference:
+            values[name] = values[reference.group(1)]
+    return values
+
+
+def knob_values(knob, base):
+    """The values a knob takes besides its base value, as in.settle strings."""
+    _, _, choices = KNOBS[knob]
+    if isinstance(choices[0], str):
+        return [choice for choice in choices if choice != base]
+    return [f"{float(base) * factor:.6g}" for factor in choices]
+
+
+def sweep_argv(args, out, models, extra):
+    argv = ["--models", *map(str, models), "--tau", *map(str, args.tau),
+            "--seeds", *map(str, args.seeds), "--n", str(args.n), "--hold", str(args.hold),
+            "--jobs", str(args.jobs),
+            "--np", str(args.np), "--dt", str(args.dt), "--out", str(out),
+            "--lmp", str(args.lmp), "--every", str(args.every)]
+    for name, value in args.var:
+        argv += ["--var", name, value]
+    return argv + extra
+
+
+def run(args):
+    overrides = dict(args.var)
+    status = sweep.main(sweep_argv(args, args.out / "base", args.models, []))
+    for knob in args.knobs:
+        models = [m for m in args.models if m in KNOBS[knob][1]]
+        if not models or knob in overrides:
+            continue
+        # the values depend on the model's base only through the shared variables
+        base = base_values(models[0], {"hold": f"{args.hold:g}", "dt": f"{args.dt:g}",
+                                       **overrides})
+        values = knob_values(knob, base[knob])
+        argv = sweep_argv(args, args.out / knob, models, ["--grid", knob, *values])
+        status |= sweep.main(argv)
+    return status
+
+
+def mean_and_error(values):
+    if not values:
+        return math.nan, math.nan
+    mean = sum(values) / len(values)
+    if len(values) < 2:
+        return mean, math.nan
+    variance = sum((v - mean) ** 2 for v in values) / (len(values) - 1)
+    return mean, math.sqrt(variance / len(values))
+
+
+def paired_change(rows, base_rows):
+    """Mean and standard error of phi - phi_base over the seeds both have."""
+    base = {(r["tau_ramp"], r["seed"]): r["phi_settled"] for r in base_rows}
+    deltas = [r["phi_settled"] - base[(r["tau_ramp"], r["seed"])] for r in rows
+              if (r["tau_ramp"], r["seed"]) in base]
+    return mean_and_error(deltas)
+
+
+def collect(folder):
+    """{knob: {value: rows}} and the base rows, from a study folder."""
+    results = {}
+    base = sweep.read_results(folder / "base/results.tsv")
+    for knob in KNOBS:
+        path = folder / knob / "results.tsv"
+        if path.exists():
+            for row in sweep.read_results(path):
+                value = row[knob]
+                results.setdefault(knob, {}).setdefault(
+                    value if isinstance(value, str) else f"{value:g}", []).append(row)
+    return results, base
+
+
+def report(args):
+    results, base = collect(args.folder)
+    lines = ["# knob\tvalue\tmodel\ttau_ramp\tseeds\tphi_settled\tse\tdelta_vs_base\tse_delta"]
+    taus = sorted({r["tau_ramp"] for r in base})
+    for model in sorted({int(r["model"]) for r in base}):
+        for tau in taus:
+            rows = [r for r in base if r["model"] == model and r["tau_ramp"] == tau]
+            mean, error = mean_and_error([r["phi_settled"] for r in rows])
+            lines.append(f"base\t-\t{model}\t{tau:g}\t{len(rows)}\t{mean:.4f}\t{error:.4f}"
+                         "\t0\t0")
+    for knob, by_value in results.items():
+        for value, rows in by_value.items():
+            for model in sorted({int(r["model"]) for r in rows}):
+                for tau in taus:
+                    mine = [r for r in rows if r["model"] == model and r["tau_ramp"] == tau]
+                    if not mine:
+                        continue
+                    theirs = [r for r in base if r["model"] == model and r["tau_ramp"] == tau]
+                    mean, error = mean_and_error([r["phi_settled"] for r in mine])
+                    delta, delta_error = paired_change(mine, theirs)
+                    lines.append(f"{knob}\t{value}\t{model}\t{tau:g}\t{len(mine)}\t{mean:.4f}"
+                                 f"\t{error:.4f}\t{delta:+.4f}\t{delta_error:.4f}")
+    (args.folder / "table.tsv").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    plot(args.folder / "sensitivity.png", results, base, taus[0] if taus else None)
+    return 0
+
+
+def plot(path, results, base, tau):
+    """One panel per model: phi_settled change of each knob value against base."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    models = sorted({int(r["model"]) for r in base})
+    if not models:
+        return
+    fig, axes = plt.subplots(1, len(models), figsize=(4.2 * len(models), 5.5), sharey=True,
+                             squeeze=False)
+    labels = [(knob, value) for knob, by_value in results.items() for value in by_value]
+    for axis, model in zip(axes[0], models):
+        theirs = [r for r in base if r["model"] == model and r["tau_ramp"] == tau]
+        for position, (knob, value) in enumerate(labels):
+            mine = [r for r in results[knob][value]
+                    if r["model"] == model and r["tau_ramp"] == tau]
+            if mine:
+                delta, error = paired_change(mine, theirs)
+                axis.errorbar([delta], [position], xerr=[0 if math.isnan(error) else error],
+                              fmt="o", color="C0")
+        axis.axvline(0.0, color="grey", lw=0.8)
+        axis.set_title(f"model {model}, tau_ramp {tau:g}")
+        axis.set_xlabel("phi_settled - base")
+    axes[0][0].set_yticks(range(len(labels)))
+    axes[0][0].set_yticklabels([f"{knob} {value}" for knob, value in labels], fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def parse_args(argv):
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    verbs = parser.add_subparsers(dest="verb", required=True)
+    study = verbs.add_parser("run", help="run (or resume) the study")
+    study.add_argument("--out", type=pathlib.Path, default=ROOT / "build/sensitivity")
+    study.add_argument("--models", type=int, nargs="+", default=[2, 3, 4], choices=[1, 2, 3, 4])
+    study.add_argument("--knobs", nargs="+", default=list(KNOBS), choices=list(KNOBS))
+    study.add_argument("--tau", type=float, nargs="+", default=[100.0])
+    study.add_argument("--seeds", type=int, nargs="+", default=[1, 2])
+    study.add_argument("--n", type=int, default=1000)
+    study.add_argument("--hold", type=float, default=1000.0)
+    study.add_argument("--dt", type=float, default=0.01)
+    study.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
+                       help="base-set override for every run (e.g. gc_damp 5); repeatable")
+    study.add_argument("--jobs", type=int, default=2)
+    study.add_argument("--np", type=int, default=1)
+    study.add_argument("--lmp", type=pathlib.Path, default=ROOT / "bin/lmp")
+    study.add_argument("--every", type=float, default=120.0)
+    table = verbs.add_parser("report", help="table and figure of a study folder")
+    table.add_argument("folder", type=pathlib.Path)
+    return parser.parse_args(argv)
+
+
+def main(argv=None):
+    args = parse_args(argv)
+    return run(args) if args.verb == "run" else report(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
