@@ -5,7 +5,7 @@
 # (gc_mu: sliding and marshall twisting; gc_mur: rolling, default gc_mu;
 # gc_twisting: marshall or "sds K G MU").
 variable        gc_kn    index 1000.0
-variable        gc_damp  index 200.0
+variable        gc_damp  index 5.0
 variable        gc_kt    index 285.7
 variable        gc_xgt   index 0.5
 variable        gc_mu    index 0.5

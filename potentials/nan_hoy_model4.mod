@@ -6,8 +6,8 @@
 # gc_fncrit, gc_twisting (gc_mu: sliding and marshall twisting; gc_mur: rolling,
 # default gc_mu; gc_fncrit: shifted or net; gc_twisting: marshall or "sds K G MU").
 variable        gc_kn    index 1000.0
-variable        gc_damp  index 200.0
-variable        gc_Fc    index 0.003
+variable        gc_damp  index 5.0
+variable        gc_Fc    index 0.3
 variable        gc_D     index 0.01
 variable        gc_kt    index 285.7
 variable        gc_xgt   index 0.5
@@ -15,7 +15,7 @@ variable        gc_mu    index 0.5
 variable        gc_kr    index ${gc_kt}
 variable        gc_gr    index 0.5
 variable        gc_mur   index ${gc_mu}
-variable        gc_fncrit index shifted
+variable        gc_fncrit index net
 variable        gc_twisting index marshall
 
 pair_style      granular/rognon fncrit ${gc_fncrit}

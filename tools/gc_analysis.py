@@ -43,6 +43,18 @@ class Table:
         """The last row as a dict: phi_settled = phi(tau_ramp + hold)."""
         return {name: float(values[-1]) for name, values in self.columns.items()}
 
+    def time_to(self, phi):
+        """First time phi reaches the given value (linear between rows), nan if never."""
+        values, times = self["phi"], self["time"]
+        above = np.nonzero(values >= phi)[0]
+        if len(above) == 0:
+            return math.nan
+        k = above[0]
+        if k == 0:
+            return float(times[0])
+        share = (phi - values[k - 1]) / (values[k] - values[k - 1])
+        return float(times[k - 1] + share * (times[k] - times[k - 1]))
+
     def complete(self):
         """True when the table reaches tau_ramp + hold."""
         end = self.tau_ramp + float(self.meta["hold"])

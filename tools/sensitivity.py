@@ -11,7 +11,9 @@ are in OUT/base/; a finished run is never run again, so the study resumes.
   tools/sensitivity.py report build/sensitivity        # table.txt, sensitivity.png
 
 'report' writes, per knob, value and model: the mean phi_settled over seeds,
-its standard error, and the change against the base runs of the same seeds.
+its standard error, the change against the base runs of the same seeds (mean
+and standard error of the paired differences), and the mean time at which
+phi first reached 0.3 (how fast the dilute start was compressed).
 """
 
 import argparse
@@ -21,6 +23,7 @@ import re
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import gc_analysis  # noqa: E402
 import sweep  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -43,6 +46,7 @@ KNOBS = {
     "hold": ("hold after the ramp", (1, 2, 3, 4), (0.3, 3.0)),
     "phi_init": ("initial packing fraction", (2, 3, 4), (0.4, 3.0)),
 }
+COMPRESSED = 0.3     # phi whose arrival time measures how fast the gas was compressed
 VARIABLE = re.compile(r"^variable\s+(\S+)\s+index\s+(\S+)")
 
 
@@ -71,14 +75,15 @@ def knob_values(knob, base):
     return [f"{float(base) * factor:.6g}" for factor in choices]
 
 
-def sweep_argv(args, out, models, extra):
+def sweep_argv(args, out, models, extra, varied=None):
     argv = ["--models", *map(str, models), "--tau", *map(str, args.tau),
             "--seeds", *map(str, args.seeds), "--n", str(args.n), "--hold", str(args.hold),
             "--jobs", str(args.jobs),
             "--np", str(args.np), "--dt", str(args.dt), "--out", str(out),
             "--lmp", str(args.lmp), "--every", str(args.every)]
     for name, value in args.var:
-        argv += ["--var", name, value]
+        if name != varied:     # a base override of the knob itself gives way to its values
+            argv += ["--var", name, value]
     return argv + extra
 
 
@@ -87,13 +92,13 @@ def run(args):
     status = sweep.main(sweep_argv(args, args.out / "base", args.models, []))
     for knob in args.knobs:
         models = [m for m in args.models if m in KNOBS[knob][1]]
-        if not models or knob in overrides:
+        if not models:
             continue
         # the values depend on the model's base only through the shared variables
         base = base_values(models[0], {"hold": f"{args.hold:g}", "dt": f"{args.dt:g}",
                                        **overrides})
         values = knob_values(knob, base[knob])
-        argv = sweep_argv(args, args.out / knob, models, ["--grid", knob, *values])
+        argv = sweep_argv(args, args.out / knob, models, ["--grid", knob, *values], knob)
         status |= sweep.main(argv)
     return status
 
@@ -116,30 +121,44 @@ def paired_change(rows, base_rows):
     return mean_and_error(deltas)
 
 
+def with_compression_time(rows, folder):
+    """Add 't_compress' to each row: when phi first reached COMPRESSED (nan if never)."""
+    for row in rows:
+        run = sweep.run_name(int(row["model"]), row["tau_ramp"], int(row["seed"]))
+        table = gc_analysis.read_table(folder / run / "settle.dat")
+        row["t_compress"] = table.time_to(COMPRESSED)
+    return rows
+
+
 def collect(folder):
     """{knob: {value: rows}} and the base rows, from a study folder."""
     results = {}
-    base = sweep.read_results(folder / "base/results.tsv")
+    base = with_compression_time(sweep.read_results(folder / "base/results.tsv"),
+                                 folder / "base")
     for knob in KNOBS:
         path = folder / knob / "results.tsv"
-        if path.exists():
-            for row in sweep.read_results(path):
-                value = row[knob]
-                results.setdefault(knob, {}).setdefault(
-                    value if isinstance(value, str) else f"{value:g}", []).append(row)
+        if not path.exists():
+            continue
+        for row in sweep.read_results(path):
+            value = row[knob] if isinstance(row[knob], str) else f"{row[knob]:g}"
+            point = folder / knob / sweep.grid_folder({knob: value})
+            results.setdefault(knob, {}).setdefault(value, []).extend(
+                with_compression_time([row], point))
     return results, base
 
 
 def report(args):
     results, base = collect(args.folder)
-    lines = ["# knob\tvalue\tmodel\ttau_ramp\tseeds\tphi_settled\tse\tdelta_vs_base\tse_delta"]
+    lines = ["# knob\tvalue\tmodel\ttau_ramp\tseeds\tphi_settled\tse\tdelta_vs_base\tse_delta"
+             f"\tt_phi{COMPRESSED:g}"]
     taus = sorted({r["tau_ramp"] for r in base})
     for model in sorted({int(r["model"]) for r in base}):
         for tau in taus:
             rows = [r for r in base if r["model"] == model and r["tau_ramp"] == tau]
             mean, error = mean_and_error([r["phi_settled"] for r in rows])
+            arrival, _ = mean_and_error([r["t_compress"] for r in rows])
             lines.append(f"base\t-\t{model}\t{tau:g}\t{len(rows)}\t{mean:.4f}\t{error:.4f}"
-                         "\t0\t0")
+                         f"\t0\t0\t{arrival:.1f}")
     for knob, by_value in results.items():
         for value, rows in by_value.items():
             for model in sorted({int(r["model"]) for r in rows}):
@@ -150,8 +169,10 @@ def report(args):
                     theirs = [r for r in base if r["model"] == model and r["tau_ramp"] == tau]
                     mean, error = mean_and_error([r["phi_settled"] for r in mine])
                     delta, delta_error = paired_change(mine, theirs)
+                    arrival, _ = mean_and_error([r["t_compress"] for r in mine])
                     lines.append(f"{knob}\t{value}\t{model}\t{tau:g}\t{len(mine)}\t{mean:.4f}"
-                                 f"\t{error:.4f}\t{delta:+.4f}\t{delta_error:.4f}")
+                                 f"\t{error:.4f}\t{delta:+.4f}\t{delta_error:.4f}"
+                                 f"\t{arrival:.1f}")
     (args.folder / "table.tsv").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
     plot(args.folder / "sensitivity.png", results, base, taus[0] if taus else None)

@@ -103,6 +103,9 @@ class ReadTest(unittest.TestCase):
         self.assertAlmostEqual(settled["time"], 150.0)
         self.assertAlmostEqual(settled["phi"], 0.4)
         self.assertEqual(settled["N_dv"], 15)
+        self.assertAlmostEqual(table.time_to(0.3), 100 * 0.25 / 0.35, places=4)
+        self.assertEqual(table.time_to(0.05), 0.0)
+        self.assertTrue(np.isnan(table.time_to(0.41)))
 
     def test_unfinished_table_and_torn_last_row(self):
         write_table(self.path / "settle.dat", rows=5)
@@ -235,9 +238,9 @@ class SweepAndPlotsTest(unittest.TestCase):
         out = self.path / "study"
         argv = ["run", "--knobs", "gc_damp", "gc_fncrit", "hold", "gc_kt", "--models", "3", "4",
                 "--tau", "100", "--seeds", "1", "2", "--hold", "50", "--lmp", str(self.fake),
-                "--out", str(out), "--every", "1000"]
+                "--out", str(out), "--every", "1000", "--var", "gc_damp", "100", "--var", "gc_fncrit", "net"]
         self.assertEqual(sensitivity.main(argv), 0)
-        # base: 2 models x 2 seeds; gc_damp 40, 1000: 8; fncrit net (model 4): 2;
+        # base: 2 models x 2 seeds; gc_damp 20, 500: 8; fncrit shifted (model 4): 2;
         # hold 15, 150: 8; gc_kt acts in models 2 and 4: 2 values x 2 seeds
         self.assertEqual(len(self.calls()), 4 + 8 + 2 + 8 + 4)
         self.assertEqual(sorted({c.split()[2] for c in self.calls()}), ["15", "150", "50"])
@@ -246,11 +249,15 @@ class SweepAndPlotsTest(unittest.TestCase):
         self.assertEqual(sensitivity.main(["report", str(out)]), 0)
         rows = [line.split("\t") for line in (out / "table.tsv").read_text().splitlines()[1:]]
         change = {(r[0], r[1], r[2]): float(r[7]) for r in rows}
-        # the base runs leave gc_damp to the parameter set: the stand-in reads 0
-        self.assertAlmostEqual(change[("gc_damp", "1000", "4")], 1e-5 * 1000, places=6)
-        self.assertAlmostEqual(change[("gc_damp", "40", "3")], 1e-5 * 40, places=6)
-        self.assertAlmostEqual(change[("gc_fncrit", "net", "4")], 0.01, places=6)
-        self.assertNotIn(("gc_fncrit", "net", "3"), change)
+        arrival = {(r[0], r[1], r[2]): float(r[9]) for r in rows}
+        # the stand-in's phi rises linearly over the ramp (tau 100) to ~0.45 or 0.6
+        self.assertTrue(40 < arrival[("base", "-", "4")] < 70, arrival)
+        self.assertTrue(40 < arrival[("hold", "150", "3")] < 70, arrival)
+        # the base override gc_damp 100 gives way to the knob's values
+        self.assertAlmostEqual(change[("gc_damp", "500", "4")], 1e-5 * 400, places=6)
+        self.assertAlmostEqual(change[("gc_damp", "20", "3")], -1e-5 * 80, places=6)
+        self.assertAlmostEqual(change[("gc_fncrit", "shifted", "4")], -0.01, places=6)
+        self.assertNotIn(("gc_fncrit", "shifted", "3"), change)
         self.assertAlmostEqual(change[("hold", "150", "3")], 0.0, places=6)
         self.assertGreater((out / "sensitivity.png").stat().st_size, 5000)
         self.assertEqual(sensitivity.knob_values("gc_kr", sensitivity.base_values(

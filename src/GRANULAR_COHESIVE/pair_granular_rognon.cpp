@@ -86,7 +86,7 @@ PairGranularRognon::PairGranularRognon(LAMMPS *lmp) :
   svector = new double[single_extra];
   neighprev = 0;
 
-  fncrit_mode = FNCRIT_SHIFTED;
+  fncrit_mode = FNCRIT_NET;
   dt = update->dt;
   freeze_group_bit = 0;
   any_cohesion = any_range = any_tangential = 0;
@@ -144,7 +144,7 @@ void PairGranularRognon::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style granular/rognon [fncrit shifted|net]
+   pair_style granular/rognon [fncrit net|shifted]
 ------------------------------------------------------------------------- */
 
 void PairGranularRognon::settings(int narg, char **arg)

@@ -11,7 +11,7 @@ pre_commands: ""
 post_commands: |
   comm_modify vel yes
 input_file: in.granular
-pair_style: granular/rognon
+pair_style: granular/rognon fncrit shifted
 pair_coeff: |
   * * kn 1000 damp 200 cohesion 0.01 0.02 tangential 285.7 0.5 0.5
 extract: ""
