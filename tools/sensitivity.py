@@ -8,7 +8,7 @@ is a tools/sweep.py grid point of its own, in OUT/<knob>/, and the base runs
 are in OUT/base/; a finished run is never run again, so the study resumes.
 
   tools/sensitivity.py run --out build/sensitivity --tau 100 --seeds 1 2 --n 1000
-  tools/sensitivity.py report build/sensitivity        # table.txt, sensitivity.png
+  tools/sensitivity.py report build/sensitivity   # table.tsv, table.rst, sensitivity.png
 
 'report' writes, per knob, value and model: the mean phi_settled over seeds,
 its standard error, the change against the base runs of the same seeds (mean
@@ -144,7 +144,16 @@ def collect(folder):
             point = folder / knob / sweep.grid_folder({knob: value})
             results.setdefault(knob, {}).setdefault(value, []).extend(
                 with_compression_time([row], point))
+    for knob, by_value in results.items():     # values in ascending order
+        results[knob] = dict(sorted(by_value.items(), key=lambda item: sort_key(item[0])))
     return results, base
+
+
+def sort_key(value):
+    try:
+        return (0, float(value), "")
+    except ValueError:
+        return (1, 0.0, value)
 
 
 def report(args):
@@ -175,8 +184,31 @@ def report(args):
                                  f"\t{arrival:.1f}")
     (args.folder / "table.tsv").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
+    if taus:
+        (args.folder / "table.rst").write_text(rst_table(results, base, taus[0]))
     plot(args.folder / "sensitivity.png", results, base, taus[0] if taus else None)
     return 0
+
+
+def rst_table(results, base, tau):
+    """The changes at one tau_ramp as a reStructuredText table, a row per knob value."""
+    models = sorted({int(r["model"]) for r in base})
+    header = ["parameter", "value"] + [f"model {m}" for m in models]
+    rows = []
+    for knob, by_value in results.items():
+        for value, runs in by_value.items():
+            cells = [KNOBS[knob][0], value]
+            for model in models:
+                mine = [r for r in runs if r["model"] == model and r["tau_ramp"] == tau]
+                theirs = [r for r in base if r["model"] == model and r["tau_ramp"] == tau]
+                delta, error = paired_change(mine, theirs) if mine else (math.nan, math.nan)
+                cells.append("-" if math.isnan(delta) else f"{delta:+.4f} +- {error:.4f}")
+            rows.append(cells)
+    widths = [max(len(row[k]) for row in [header] + rows) for k in range(len(header))]
+    rule = " ".join("=" * w for w in widths)
+    lines = [rule, " ".join(h.ljust(w) for h, w in zip(header, widths)), rule]
+    lines += [" ".join(c.ljust(w) for c, w in zip(row, widths)).rstrip() for row in rows]
+    return "\n".join(lines + [rule]) + "\n"
 
 
 def plot(path, results, base, tau):

@@ -260,6 +260,10 @@ class SweepAndPlotsTest(unittest.TestCase):
         self.assertNotIn(("gc_fncrit", "shifted", "3"), change)
         self.assertAlmostEqual(change[("hold", "150", "3")], 0.0, places=6)
         self.assertGreater((out / "sensitivity.png").stat().st_size, 5000)
+        rst = (out / "table.rst").read_text().splitlines()
+        self.assertTrue(rst[0].startswith("===") and rst[-1] == rst[0])
+        self.assertIn("+0.0040 +- 0.0000", next(r for r in rst if "eta_n0" in r and " 500 " in r))
+        self.assertEqual(next(r for r in rst if "convention" in r).split()[-4], "-")   # model 3
         self.assertEqual(sensitivity.knob_values("gc_kr", sensitivity.base_values(
             4, {"gc_kt": "100"})["gc_kr"]), ["30", "300"])
 
