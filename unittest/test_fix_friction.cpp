@@ -149,7 +149,7 @@ TEST(RollingContact, TorqueFollowsTheSpringThenSaturates)
                w = 0.4, dt = 0.001;
   Lammps lmp;
   lmp.commands(two_grains(1.0, 1.0, 1.0 - delta));
-  lmp.commands(fmt::format("pair_style granular/rognon\n"
+  lmp.commands(fmt::format("pair_style granular/rognon fncrit shifted\n"
                            "pair_coeff * * kn {} damp 200 cohesion {} 0.01\n"
                            "fix roll all friction/rolling {} {} {}\n"
                            "set atom 1 omega 0 0 {}",
@@ -195,7 +195,7 @@ TEST_P(TwistingContact, MomentFollowsTheSpringThenSaturates)
   }
   Lammps lmp;
   lmp.commands(two_grains(1.0, 1.0, 1.0 - delta));
-  lmp.commands(fmt::format("pair_style granular/rognon\n"
+  lmp.commands(fmt::format("pair_style granular/rognon fncrit shifted\n"
                            "pair_coeff * * kn {} damp {} cohesion {} 0.01 tangential {} {} {}\n"
                            "{}\n"
                            "set atom 1 omega {} 0 0",
@@ -228,7 +228,7 @@ TEST_P(SpinDecay, RelativeRotationDecays)
   const double delta_eq = std::cbrt(0.5 * 0.5 / (1000.0 * 1000.0 * 0.25));
   Lammps lmp;
   lmp.commands(two_grains(1.0, 1.0, 1.0 - delta_eq));
-  lmp.commands("pair_style granular/rognon\n"
+  lmp.commands("pair_style granular/rognon fncrit shifted\n"
                "pair_coeff * * kn 1000 damp 200 cohesion 0.5 0.01 tangential 285.7 0.5 0.5\n"
                "fix roll all friction/rolling 285.7 0.5 0.5\n"
                "fix twist all friction/twisting marshall\n"

@@ -15,7 +15,7 @@ post_commands: ! |
   fix roll all friction/rolling 285.7 0.5 0.5
   fix twist all friction/twisting marshall
 input_file: in.granular
-pair_style: granular/rognon
+pair_style: granular/rognon fncrit shifted
 pair_coeff: ! |
   * * kn 1000 damp 200 cohesion 0.01 0.02 tangential 285.7 0.5 0.5
 extract: ! ""
