@@ -132,6 +132,18 @@ def void_sizes(labels):
     return dict(zip(found.tolist(), counts.tolist()))
 
 
+def mean_and_error(values):
+    """Mean and standard error of the mean (nan where there are too few values)."""
+    values = list(values)
+    if not values:
+        return math.nan, math.nan
+    mean = sum(values) / len(values)
+    if len(values) < 2:
+        return mean, math.nan
+    variance = sum((v - mean) ** 2 for v in values) / (len(values) - 1)
+    return mean, math.sqrt(variance / len(values))
+
+
 def settling_law(tau, phi_inf, amplitude, b, tau_slow):
     """phi_settled(tau) = phi_inf + A / (1 + B ln(1 + tau / tau_slow))"""
     return phi_inf + amplitude / (1.0 + b * np.log1p(np.asarray(tau, dtype=float) / tau_slow))

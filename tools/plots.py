@@ -121,9 +121,10 @@ def settled_by_tau(rows, model):
     taus = sorted({r["tau_ramp"] for r in rows if r["model"] == model})
     means, errors = [], []
     for tau in taus:
-        phis = [r["phi_settled"] for r in rows if r["model"] == model and r["tau_ramp"] == tau]
-        means.append(np.mean(phis))
-        errors.append(np.std(phis, ddof=1) / np.sqrt(len(phis)) if len(phis) > 1 else np.nan)
+        mean, error = gc_analysis.mean_and_error(
+            r["phi_settled"] for r in rows if r["model"] == model and r["tau_ramp"] == tau)
+        means.append(mean)
+        errors.append(error)
     return np.array(taus), np.array(means), np.array(errors)
 
 

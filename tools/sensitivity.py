@@ -94,7 +94,7 @@ def run(args):
         models = [m for m in args.models if m in KNOBS[knob][1]]
         if not models:
             continue
-        # the values depend on the model's base only through the shared variables
+        # a knob's base value is the same in every model it acts in
         base = base_values(models[0], {"hold": f"{args.hold:g}", "dt": f"{args.dt:g}",
                                        **overrides})
         values = knob_values(knob, base[knob])
@@ -103,14 +103,9 @@ def run(args):
     return status
 
 
-def mean_and_error(values):
-    if not values:
-        return math.nan, math.nan
-    mean = sum(values) / len(values)
-    if len(values) < 2:
-        return mean, math.nan
-    variance = sum((v - mean) ** 2 for v in values) / (len(values) - 1)
-    return mean, math.sqrt(variance / len(values))
+def select(rows, model, tau):
+    """The rows of one model and ramp time."""
+    return [r for r in rows if r["model"] == model and r["tau_ramp"] == tau]
 
 
 def paired_change(rows, base_rows):
@@ -118,7 +113,7 @@ def paired_change(rows, base_rows):
     base = {(r["tau_ramp"], r["seed"]): r["phi_settled"] for r in base_rows}
     deltas = [r["phi_settled"] - base[(r["tau_ramp"], r["seed"])] for r in rows
               if (r["tau_ramp"], r["seed"]) in base]
-    return mean_and_error(deltas)
+    return gc_analysis.mean_and_error(deltas)
 
 
 def with_compression_time(rows, folder):
@@ -163,22 +158,21 @@ def report(args):
     taus = sorted({r["tau_ramp"] for r in base})
     for model in sorted({int(r["model"]) for r in base}):
         for tau in taus:
-            rows = [r for r in base if r["model"] == model and r["tau_ramp"] == tau]
-            mean, error = mean_and_error([r["phi_settled"] for r in rows])
-            arrival, _ = mean_and_error([r["t_compress"] for r in rows])
+            rows = select(base, model, tau)
+            mean, error = gc_analysis.mean_and_error([r["phi_settled"] for r in rows])
+            arrival, _ = gc_analysis.mean_and_error([r["t_compress"] for r in rows])
             lines.append(f"base\t-\t{model}\t{tau:g}\t{len(rows)}\t{mean:.4f}\t{error:.4f}"
                          f"\t0\t0\t{arrival:.1f}")
     for knob, by_value in results.items():
         for value, rows in by_value.items():
             for model in sorted({int(r["model"]) for r in rows}):
                 for tau in taus:
-                    mine = [r for r in rows if r["model"] == model and r["tau_ramp"] == tau]
+                    mine, theirs = select(rows, model, tau), select(base, model, tau)
                     if not mine:
                         continue
-                    theirs = [r for r in base if r["model"] == model and r["tau_ramp"] == tau]
-                    mean, error = mean_and_error([r["phi_settled"] for r in mine])
+                    mean, error = gc_analysis.mean_and_error([r["phi_settled"] for r in mine])
                     delta, delta_error = paired_change(mine, theirs)
-                    arrival, _ = mean_and_error([r["t_compress"] for r in mine])
+                    arrival, _ = gc_analysis.mean_and_error([r["t_compress"] for r in mine])
                     lines.append(f"{knob}\t{value}\t{model}\t{tau:g}\t{len(mine)}\t{mean:.4f}"
                                  f"\t{error:.4f}\t{delta:+.4f}\t{delta_error:.4f}"
                                  f"\t{arrival:.1f}")
@@ -199,8 +193,7 @@ def rst_table(results, base, tau):
         for value, runs in by_value.items():
             cells = [KNOBS[knob][0], value]
             for model in models:
-                mine = [r for r in runs if r["model"] == model and r["tau_ramp"] == tau]
-                theirs = [r for r in base if r["model"] == model and r["tau_ramp"] == tau]
+                mine, theirs = select(runs, model, tau), select(base, model, tau)
                 delta, error = paired_change(mine, theirs) if mine else (math.nan, math.nan)
                 cells.append("-" if math.isnan(delta) else f"{delta:+.4f} +- {error:.4f}")
             rows.append(cells)
@@ -223,10 +216,9 @@ def plot(path, results, base, tau):
                              squeeze=False)
     labels = [(knob, value) for knob, by_value in results.items() for value in by_value]
     for axis, model in zip(axes[0], models):
-        theirs = [r for r in base if r["model"] == model and r["tau_ramp"] == tau]
+        theirs = select(base, model, tau)
         for position, (knob, value) in enumerate(labels):
-            mine = [r for r in results[knob][value]
-                    if r["model"] == model and r["tau_ramp"] == tau]
+            mine = select(results[knob][value], model, tau)
             if mine:
                 delta, error = paired_change(mine, theirs)
                 axis.errorbar([delta], [position], xerr=[0 if math.isnan(error) else error],
