@@ -51,7 +51,11 @@ VARIABLE = re.compile(r"^variable\s+(\S+)\s+index\s+(\S+)")
 
 
 def base_values(model, overrides):
-    """The index variables of in.settle and the model's parameter set, with overrides."""
+    """The index variables of in.settle and the model's parameter set, with overrides.
+
+    References (${gc_kt}) and immediate expressions ($(5.0*v_gc_kscale^(2.0/3.0)))
+    are evaluated as LAMMPS would, so the base follows gc_kscale.
+    """
     values = {}
     for path in (ROOT / "examples/settling/in.settle",
                  ROOT / f"potentials/nan_hoy_model{model}.mod"):
@@ -60,11 +64,20 @@ def base_values(model, overrides):
             if match and match.group(1) not in values:
                 values[match.group(1)] = match.group(2)
     values.update(overrides)
-    for name, value in values.items():       # gc_kr index ${gc_kt}
-        reference = re.fullmatch(r"\$\{(\w+)\}", value)
+
+    def value(name):
+        text = values[name]
+        reference = re.fullmatch(r"\$\{(\w+)\}", text)
         if reference:
-            values[name] = values[reference.group(1)]
-    return values
+            return value(reference.group(1))
+        expression = re.fullmatch(r"\$\(([^:]*)(:%[^)]*)?\)", text)
+        if expression:
+            python = re.sub(r"v_(\w+)", lambda m: f"({float(value(m.group(1)))!r})",
+                            expression.group(1)).replace("^", "**")
+            return f"{eval(python, {'__builtins__': {}}):.15g}"  # numbers and operators only
+        return text
+
+    return {name: value(name) for name in values}
 
 
 def knob_values(knob, base):
@@ -79,8 +92,10 @@ def sweep_argv(args, out, models, extra, varied=None):
     argv = ["--models", *map(str, models), "--tau", *map(str, args.tau),
             "--seeds", *map(str, args.seeds), "--n", str(args.n), "--hold", str(args.hold),
             "--jobs", str(args.jobs),
-            "--np", str(args.np), "--dt", str(args.dt), "--out", str(out),
+            "--np", str(args.np), "--out", str(out),
             "--lmp", str(args.lmp), "--every", str(args.every)]
+    if args.dt is not None:
+        argv += ["--dt", str(args.dt)]
     for name, value in args.var:
         if name != varied:     # a base override of the knob itself gives way to its values
             argv += ["--var", name, value]
@@ -95,8 +110,7 @@ def run(args):
         if not models:
             continue
         # a knob's base value is the same in every model it acts in
-        base = base_values(models[0], {"hold": f"{args.hold:g}", "dt": f"{args.dt:g}",
-                                       **overrides})
+        base = base_values(models[0], {"hold": f"{args.hold:g}", **overrides})
         values = knob_values(knob, base[knob])
         argv = sweep_argv(args, args.out / knob, models, ["--grid", knob, *values], knob)
         status |= sweep.main(argv)
@@ -245,7 +259,7 @@ def parse_args(argv):
     study.add_argument("--seeds", type=int, nargs="+", default=[1, 2])
     study.add_argument("--n", type=int, default=1000)
     study.add_argument("--hold", type=float, default=1000.0)
-    study.add_argument("--dt", type=float, default=0.01)
+    study.add_argument("--dt", type=float, help="time step (default: the parameter set's)")
     study.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
                        help="base-set override for every run (e.g. gc_damp 5); repeatable")
     study.add_argument("--jobs", type=int, default=2)

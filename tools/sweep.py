@@ -4,7 +4,10 @@
 Every run has its own folder OUT/model<M>_tau<T>_seed<S>/ (log.settle,
 settle.dat, settle.voids.grid).  Runs go --jobs at a time, each on --np MPI
 ranks.  A run whose table reaches tau_ramp + hold is not run again, so an
-interrupted sweep resumes where it stopped (unfinished runs start over).
+interrupted sweep resumes where it stopped: unfinished runs start over, or,
+with --restart-every STEPS, continue from their newest restart file
+(settle.restart.<step>; the two newest are kept, the log of a continuation is
+log.settle.<step>, wall_s adds up the wall time of all parts).
 Progress is printed every --every seconds; the results are written to
 OUT/results.tsv.
 
@@ -53,15 +56,21 @@ class Run:
         # --var and grid values take the place of the defaults (a grid of hold values)
         variables = {"potentials": str(ROOT / "potentials"), "model": str(model),
                      "tau": f"{tau:g}", "seed": str(seed), "n": str(args.n),
-                     "hold": f"{args.hold:g}", "dt": f"{args.dt:g}", **dict(args.var), **point}
+                     "hold": f"{args.hold:g}", **dict(args.var), **point}
+        if args.dt is not None:
+            variables["dt"] = f"{args.dt:g}"
+        if args.restart_every:
+            variables["nrestart"] = str(args.restart_every)
         self.hold = float(variables["hold"])
         self.command = []
         if args.np > 1:
             self.command += ["mpirun", "-np", str(args.np), "--oversubscribe"]
         self.command += [str(args.lmp), "-in", str(ROOT / "examples/settling/in.settle"),
-                         "-log", "log.settle", "-screen", "none"]
+                         "-screen", "none"]
         for name, value in variables.items():
             self.command += ["-var", name, value]
+        self.restarts = bool(args.restart_every)
+        self.earlier_wall = 0.0
 
     def table(self):
         try:
@@ -73,14 +82,30 @@ class Run:
         table = self.table()
         return table is not None and table.complete()
 
+    def restart_files(self):
+        """settle.restart.<step> files of this run, oldest first."""
+        files = self.folder.glob("settle.restart.*")
+        return sorted((f for f in files if f.suffix[1:].isdigit()), key=lambda f: int(f.suffix[1:]))
+
     def start(self):
         self.folder.mkdir(parents=True, exist_ok=True)
-        self.table_path.unlink(missing_ok=True)
+        restarts = self.restart_files()
+        wall = self.folder / "wall_s"
+        if self.restarts and restarts and self.table() is not None:
+            for old in restarts[:-2]:
+                old.unlink()
+            step = restarts[-1].suffix[1:]
+            command = self.command + ["-log", f"log.settle.{step}", "-var", "resume", step]
+            self.earlier_wall = float(wall.read_text()) if wall.exists() else 0.0
+        else:
+            for stale in restarts + [self.table_path, wall]:
+                stale.unlink(missing_ok=True)
+            command = self.command + ["-log", "log.settle"]
         env = dict(os.environ)
         if os.geteuid() == 0:
             env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
         self.started = time.time()
-        self.process = subprocess.Popen(self.command, cwd=self.folder, env=env,
+        self.process = subprocess.Popen(command, cwd=self.folder, env=env,
                                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
 
     def progress(self):
@@ -90,11 +115,15 @@ class Run:
             return 0.0
         return min(1.0, table["time"][-1] / (self.tau + self.hold))
 
+    def record_wall(self):
+        """Wall time of this run so far (written while it runs, for a sweep that is killed)."""
+        wall = self.earlier_wall + time.time() - self.started
+        (self.folder / "wall_s").write_text(f"{wall:.1f}\n")
+
     def finish(self):
         """Wait for the process; True when it ran to the end."""
         _, stderr = self.process.communicate()
-        wall = time.time() - self.started
-        (self.folder / "wall_s").write_text(f"{wall:.1f}\n")
+        self.record_wall()
         if self.process.returncode != 0 or not self.done():
             sys.stderr.write(f"sweep: {self.folder} failed (exit {self.process.returncode}); "
                              f"see {self.folder / 'log.settle'}\n{stderr.decode(errors='replace')}")
@@ -149,12 +178,15 @@ def parse_args(argv):
     parser.add_argument("--seeds", type=int, nargs="+", default=[2231])
     parser.add_argument("--n", type=int, default=2000, help="grains per run")
     parser.add_argument("--hold", type=float, default=1000.0, help="hold after the ramp")
-    parser.add_argument("--dt", type=float, default=0.01)
+    parser.add_argument("--dt", type=float, help="time step (default: the parameter set's gc_dt)")
     parser.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
                         help="further -var for in.settle (e.g. gc_Fc 0.02); repeatable")
     parser.add_argument("--grid", nargs="+", action="append", default=[],
                         metavar=("NAME", "V"), help="an in.settle variable and the values to sweep "
                         "it over (e.g. gc_damp 5 20 200); repeatable: every combination")
+    parser.add_argument("--restart-every", type=int, default=0, metavar="STEPS",
+                        help="write restart files every STEPS steps and continue unfinished runs "
+                        "from the newest one")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
                         help="runs at the same time")
     parser.add_argument("--np", type=int, default=1, help="MPI ranks per run")
@@ -162,7 +194,9 @@ def parse_args(argv):
     parser.add_argument("--out", type=pathlib.Path, default=ROOT / "build/sweep")
     parser.add_argument("--every", type=float, default=30.0, help="seconds between progress lines")
     args = parser.parse_args(argv)
-    if args.jobs < 1 or args.np < 1 or args.n < 2 or args.hold < 0 or args.dt <= 0:
+    if args.restart_every < 0:
+        parser.error("--restart-every must not be negative")
+    if args.jobs < 1 or args.np < 1 or args.n < 2 or args.hold < 0 or (args.dt is not None and args.dt <= 0):
         parser.error("--jobs, --np, --n, --hold and --dt must be positive")
     if any(tau <= 0 for tau in args.tau):
         parser.error("--tau values must be positive")
@@ -207,6 +241,8 @@ def main(argv=None):
             write_results(args.out / "results.tsv", runs, grid_names)
         if active and time.time() - last_report >= args.every:
             last_report = time.time()
+            for run in active:
+                run.record_wall()
             print("sweep: running " + ", ".join(f"{r.folder.relative_to(args.out)} {100 * r.progress():.0f}%"
                                                 for r in active) + f"; {len(todo)} waiting",
                   flush=True)

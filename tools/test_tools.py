@@ -176,7 +176,15 @@ class SweepAndPlotsTest(unittest.TestCase):
             test_tools.write_table(pathlib.Path("settle.dat"), model=int(var["model"]),
                                    tau=tau, hold=float(var["hold"]), phi_end=phi)
             with open("{self.path}/calls", "a") as calls:
-                calls.write(var["model"] + " " + var["tau"] + " " + var["hold"] + "\\n")
+                calls.write(var["model"] + " " + var["tau"] + " " + var["hold"] + " "
+                            + var.get("resume", "-") + " " + words[words.index("-log") + 1]
+                            + "\\n")
+            if "nrestart" in var and "resume" not in var:   # stopped after three restart files
+                lines = pathlib.Path("settle.dat").read_text().splitlines()
+                pathlib.Path("settle.dat").write_text("\\n".join(lines[:3]) + "\\n")
+                for step in (100, 250, 500):
+                    pathlib.Path(f"settle.restart.{{step}}").write_text("restart")
+                sys.exit(1)
             """))
         self.fake.chmod(self.fake.stat().st_mode | stat.S_IEXEC)
 
@@ -233,6 +241,30 @@ class SweepAndPlotsTest(unittest.TestCase):
             sweep.main(argv + ["--var", "gc_damp", "7"])
         with self.assertRaises(SystemExit):
             sweep.main(argv + ["--grid", "seed", "1", "2"])
+
+    def test_sweep_continues_from_restart_files(self):
+        argv = ["--models", "4", "--tau", "100", "--hold", "50", "--n", "500", "--jobs", "1",
+                "--restart-every", "1000", "--lmp", str(self.fake),
+                "--out", str(self.path / "long"), "--every", "1000"]
+        folder = self.path / "long/model4_tau100_seed2231"
+        self.assertEqual(sweep.main(argv), 1, "an interrupted run is reported")
+        self.assertFalse((self.path / "long/results.tsv").read_text().split("\n")[1])
+        first_wall = float((folder / "wall_s").read_text())
+        self.assertEqual(sweep.main(argv), 0)
+        self.assertEqual(self.calls(), ["4 100 50 - log.settle", "4 100 50 500 log.settle.500"])
+        self.assertEqual(sorted(f.name for f in folder.glob("settle.restart.*")),
+                         ["settle.restart.250", "settle.restart.500"])
+        self.assertGreaterEqual(float((folder / "wall_s").read_text()), first_wall)
+        rows = sweep.read_results(self.path / "long/results.tsv")
+        self.assertEqual(len(rows), 1)
+        self.assertEqual(sweep.main(argv), 0)
+        self.assertEqual(len(self.calls()), 2, "a finished run was continued again")
+        # without --restart-every an unfinished run starts over, stale restart files go
+        (folder / "settle.dat").write_text("\n".join(
+            (folder / "settle.dat").read_text().splitlines()[:3]) + "\n")
+        self.assertEqual(sweep.main(argv[:10] + argv[12:]), 0)
+        self.assertEqual(self.calls()[-1], "4 100 50 - log.settle")
+        self.assertFalse(list(folder.glob("settle.restart.*")))
 
     def test_sensitivity_study(self):
         out = self.path / "study"
