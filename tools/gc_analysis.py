@@ -132,6 +132,44 @@ def void_sizes(labels):
     return dict(zip(found.tolist(), counts.tolist()))
 
 
+def read_spheres(path):
+    """Box edges (lo, hi per axis), positions and diameters of a write_data file of spheres."""
+    with open(path, encoding="utf-8") as handle:
+        lines = handle.read().splitlines()
+    box = [None, None, None]
+    for line in lines:
+        words = line.split()
+        for axis, name in enumerate(("xlo", "ylo", "zlo")):
+            if len(words) == 4 and words[2] == name:
+                box[axis] = (float(words[0]), float(words[1]))
+    starts = [k for k, line in enumerate(lines) if line.startswith("Atoms")]
+    if None in box or not starts or "sphere" not in lines[starts[0]]:
+        raise ValueError(f"{path}: box or 'Atoms # sphere' section missing")
+    rows = []
+    for line in lines[starts[0] + 2:]:
+        if not line.strip():
+            break
+        rows.append([float(v) for v in line.split()[2:7]])   # diameter density x y z
+    atoms = np.array(rows)
+    return np.array(box), atoms[:, 2:5], atoms[:, 0]
+
+
+def contact_overlaps(box, positions, diameters):
+    """Overlaps r_i + r_j - |x_i - x_j| > 0 of all touching pairs in a periodic box."""
+    from scipy.spatial import cKDTree
+    lengths = box[:, 1] - box[:, 0]
+    wrapped = np.mod(positions - box[:, 0], lengths)
+    tree = cKDTree(wrapped, boxsize=lengths)
+    pairs = tree.query_pairs(float(diameters.max()), output_type="ndarray")
+    if len(pairs) == 0:
+        return np.zeros(0)
+    i, j = pairs[:, 0], pairs[:, 1]
+    separation = wrapped[i] - wrapped[j]
+    separation -= lengths * np.round(separation / lengths)
+    overlap = 0.5 * (diameters[i] + diameters[j]) - np.linalg.norm(separation, axis=1)
+    return overlap[overlap > 0]
+
+
 def mean_and_error(values):
     """Mean and standard error of the mean (nan where there are too few values)."""
     values = list(values)

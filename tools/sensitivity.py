@@ -262,10 +262,7 @@ def parse_args(argv):
     study.add_argument("--dt", type=float, help="time step (default: the parameter set's)")
     study.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
                        help="base-set override for every run (e.g. gc_damp 5); repeatable")
-    study.add_argument("--jobs", type=int, default=2)
-    study.add_argument("--np", type=int, default=1)
-    study.add_argument("--lmp", type=pathlib.Path, default=ROOT / "bin/lmp")
-    study.add_argument("--every", type=float, default=120.0)
+    sweep.add_run_options(study, every=120.0)
     table = verbs.add_parser("report", help="table and figure of a study folder")
     table.add_argument("folder", type=pathlib.Path)
     return parser.parse_args(argv)

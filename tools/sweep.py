@@ -168,6 +168,15 @@ def read_results(path):
                 for line in handle if line.strip()]
 
 
+def add_run_options(parser, every):
+    """How the runs are run: --jobs, --np, --lmp, --every (shared by the tools that drive sweeps)."""
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
+                        help="runs at the same time")
+    parser.add_argument("--np", type=int, default=1, help="MPI ranks per run")
+    parser.add_argument("--lmp", type=pathlib.Path, default=ROOT / "bin/lmp")
+    parser.add_argument("--every", type=float, default=every, help="seconds between progress lines")
+
+
 def parse_args(argv):
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -187,12 +196,8 @@ def parse_args(argv):
     parser.add_argument("--restart-every", type=int, default=0, metavar="STEPS",
                         help="write restart files every STEPS steps and continue unfinished runs "
                         "from the newest one")
-    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
-                        help="runs at the same time")
-    parser.add_argument("--np", type=int, default=1, help="MPI ranks per run")
-    parser.add_argument("--lmp", type=pathlib.Path, default=ROOT / "bin/lmp")
+    add_run_options(parser, every=30.0)
     parser.add_argument("--out", type=pathlib.Path, default=ROOT / "build/sweep")
-    parser.add_argument("--every", type=float, default=30.0, help="seconds between progress lines")
     args = parser.parse_args(argv)
     if args.restart_every < 0:
         parser.error("--restart-every must not be negative")

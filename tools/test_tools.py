@@ -11,9 +11,11 @@ import unittest
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "bench"))
 import gc_analysis  # noqa: E402
 import plots  # noqa: E402
 import sensitivity  # noqa: E402
+import stiffness_dt  # noqa: E402
 import sweep  # noqa: E402
 
 PAPER = gc_analysis.PAPER_MODEL4
@@ -83,6 +85,56 @@ class FitTest(unittest.TestCase):
     def test_too_few_points_is_an_error(self):
         with self.assertRaisesRegex(ValueError, "at least 4 points"):
             gc_analysis.fit_settling([1e2, 1e3, 1e4], [0.4, 0.39, 0.38])
+
+
+class OverlapTest(unittest.TestCase):
+    def test_overlaps_across_the_periodic_boundary(self):
+        box = np.array([[-1.0, 9.0]] * 3)
+        positions = np.array([[-0.9, 0.0, 0.0], [8.8, 0.0, 0.0], [4.0, 4.0, 4.0],
+                              [4.0, 4.0, 5.15]])
+        diameters = np.array([1.0, 1.0, 1.4, 1.0])
+        overlaps = np.sort(gc_analysis.contact_overlaps(box, positions, diameters))
+        # 0.3 apart through the x boundary: overlap 0.7; 1.15 apart (radii 0.7 + 0.5): 0.05
+        np.testing.assert_allclose(overlaps, [0.05, 0.7], atol=1e-12)
+
+    def test_read_spheres(self):
+        with tempfile.TemporaryDirectory() as folder:
+            path = pathlib.Path(folder) / "a.data"
+            path.write_text("LAMMPS data file\n\n2 atoms\n2 atom types\n\n0 5 xlo xhi\n"
+                            "0 6 ylo yhi\n0 7 zlo zhi\n\nAtoms # sphere\n\n"
+                            "1 1 1.0 1.9 1.0 2.0 3.0 0 0 0\n2 2 1.4 1.9 4.0 2.0 3.0 0 0 0\n\n"
+                            "Velocities\n\n1 0 0 0 0 0 0\n")
+            box, positions, diameters = gc_analysis.read_spheres(path)
+        np.testing.assert_array_equal(box, [[0, 5], [0, 6], [0, 7]])
+        np.testing.assert_array_equal(diameters, [1.0, 1.4])
+        np.testing.assert_array_equal(positions[1], [4.0, 2.0, 3.0])
+
+
+class StiffnessChoiceTest(unittest.TestCase):
+    @staticmethod
+    def entry(kscale, dtscale, tau, error):
+        return {"model": 4, "tau_ramp": tau, "kscale": kscale, "dtscale": dtscale,
+                "within": abs(error) <= stiffness_dt.TOLERANCE}
+
+    def test_a_soft_setting_behind_a_failing_one_is_not_chosen(self):
+        errors = {(1.0, 1.0): 0.0, (1.0, 2.0): 0.002, (1.0, 4.0): 0.03, (0.3, 1.0): 0.004,
+                  (0.3, 2.0): 0.004, (0.1, 1.0): 0.02, (0.1, 2.0): 0.01, (0.03, 2.0): 0.001,
+                  (0.03, 1.0): 0.001}
+        entries = [self.entry(k, d, tau, e) for (k, d), e in errors.items() for tau in (100, 1000)]
+        kscale, dtscale, speedup = stiffness_dt.choose(entries, 4)
+        self.assertEqual((kscale, dtscale), (0.3, 2.0))
+        self.assertAlmostEqual(speedup, 2.0 / 0.3 ** (1.0 / 3.0))
+        # failing at one ramp time is failing
+        entries[-1]["within"] = False
+        entries = [e for e in entries if (e["kscale"], e["dtscale"]) != (0.3, 2.0)
+                   or e["tau_ramp"] == 100] + [self.entry(0.3, 2.0, 1000, 0.009)]
+        self.assertEqual(stiffness_dt.choose(entries, 4)[:2], (1.0, 2.0))   # 2.0 beats 1.49
+
+    def test_contact_time(self):
+        # k_eff = 1.5 (500 s)^(2/3) F^(1/3): the cohesive contact is faster, both slow down as s^(-1/3)
+        self.assertAlmostEqual(stiffness_dt.contact_time(4, 1.0), 0.2793, places=4)
+        self.assertAlmostEqual(stiffness_dt.contact_time(2, 0.001) / stiffness_dt.contact_time(2, 1.0),
+                               10.0)
 
 
 class ReadTest(unittest.TestCase):
