@@ -254,10 +254,14 @@ TEST(SingleContact, HertzContactTimeAndRestitution)
    against an all-pairs sum, with a neighbor skin smaller than the range
 ------------------------------------------------------------------------- */
 
-static void expect_forces_match_all_pairs(Lammps &lmp, double fc, double range, double kn)
+// forces (the atoms' own by default) against a sum over all pairs, on the
+// atoms from index `first` on (tag order)
+static void expect_forces_match_all_pairs(Lammps &lmp, double fc, double range, double kn,
+                                          const std::vector<double> *forces = nullptr,
+                                          int first = 0)
 {
   auto x = lmp.gather("x");
-  auto f = lmp.gather("f");
+  const auto f = forces ? *forces : lmp.gather("f");
   auto rad = lmp.gather("radius", 1);
   const int n = static_cast<int>(rad.size());
   const double *prd = lmp->domain->prd;
@@ -268,7 +272,7 @@ static void expect_forces_match_all_pairs(Lammps &lmp, double fc, double range, 
       double del[3];
       for (int d = 0; d < 3; d++) {
         del[d] = x[3 * i + d] - x[3 * j + d];
-        del[d] -= prd[d] * std::round(del[d] / prd[d]);
+        if (lmp->domain->periodicity[d]) del[d] -= prd[d] * std::round(del[d] / prd[d]);
       }
       const double r = sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
       const double delta = rad[i] + rad[j] - r;
@@ -288,7 +292,7 @@ static void expect_forces_match_all_pairs(Lammps &lmp, double fc, double range, 
   }
   EXPECT_GT(cohesive_gaps, 0);
   double worst = 0.0;
-  for (int k = 0; k < 3 * n; k++) worst = std::max(worst, std::fabs(f[k] - fref[k]));
+  for (int k = 3 * first; k < 3 * n; k++) worst = std::max(worst, std::fabs(f[k] - fref[k]));
   EXPECT_LT(worst, 1e-10 * fc + 1e-12);
 }
 
@@ -318,6 +322,49 @@ TEST_P(CohesiveRange, NoPartnerIsMissedAcrossReneighboring)
 }
 
 INSTANTIATE_TEST_SUITE_P(SizeRatio, CohesiveRange, ::testing::Values(1.0, 0.1));
+
+// grains inserted by fix pour onto a floor of frozen grains; the poured type
+// has no grain at the start, so its cutoff must come from the radii fix pour
+// will insert.  Forces of the poured grains: all pairs plus gravity.
+TEST(Insertion, PouredGrainsFindEveryCohesivePartner)
+{
+  Lammps lmp;
+  lmp.commands("units lj\n"
+               "atom_style sphere\n"
+               "atom_modify map array\n"
+               "boundary p p fm\n"
+               "comm_modify vel yes\n"
+               "region box block 0 6 0 6 0 12\n"
+               "create_box 2 box\n"
+               "lattice sc 1.0 origin 0 0 0.5\n"
+               "region floor block 0 6 0 6 0.2 0.8\n"
+               "create_atoms 1 region floor\n"
+               "set type 1 diameter 1.4\n"    // overlapping: no hole to fall through
+               "group floor type 1\n"
+               "neighbor 0.02 bin\n"
+               "neigh_modify every 1 delay 0 check yes\n"
+               "pair_style granular/rognon\n"
+               "pair_coeff * * kn 1000 damp 0 cohesion 0.2 0.1\n"
+               "fix move all nve/sphere\n"
+               "fix down all gravity 0.2 vector 0 0 -1\n"
+               "fix hold floor freeze\n"    // after gravity, which it must undo
+               "region slab block 0.5 5.5 0.5 5.5 6 11.5\n"
+               "fix pour all pour 150 2 4711 vol 0.3 20 diam poly 2 0.6 0.5 1.2 0.5 region slab\n"
+               "timestep 0.002\n");
+  const int nfloor = static_cast<int>(lmp->atom->natoms);
+  ASSERT_EQ(nfloor, 36);
+  for (int block = 0; block < 6; block++) {
+    lmp.commands("run 1500 post no");
+    // the frozen floor's forces are zeroed: compare the poured grains only
+    const auto f = lmp.gather("f");
+    const auto mass = lmp.gather("rmass", 1);
+    auto fpair = f;
+    for (std::size_t i = 0; i < mass.size(); i++) fpair[3 * i + 2] += mass[i] * 0.2;
+    expect_forces_match_all_pairs(lmp, 0.2, 0.1, 1000.0, &fpair, nfloor);
+  }
+  EXPECT_GE(lmp->atom->natoms, nfloor + 100);
+  EXPECT_LE(lmp->atom->natoms, nfloor + 150);
+}
 
 /* ----------------------------------------------------------------------
    1 rank against all ranks, and restart continuation

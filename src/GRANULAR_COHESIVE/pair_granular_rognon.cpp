@@ -324,12 +324,22 @@ void PairGranularRognon::init_style()
   if (freeze.size() > 1) error->all(FLERR, "Only one fix freeze command at a time allowed");
   freeze_group_bit = freeze.empty() ? 0 : freeze.front()->groupbit;
 
-  // largest radius of each type, for the cutoffs
+  // largest radius of each type, for the cutoffs: of the grains there are and
+  // of those fix pour and fix deposit will insert during the run
 
   const int ntypes = atom->ntypes;
   std::vector<double> onerad(ntypes + 1, 0.0);
   for (int i = 0; i < atom->nlocal; i++)
     onerad[atom->type[i]] = MAX(onerad[atom->type[i]], atom->radius[i]);
+  for (const char *style : {"^pour", "^deposit"}) {
+    for (auto *inserter : modify->get_fix_by_style(style)) {
+      for (int itype = 1; itype <= ntypes; itype++) {
+        int type = itype;
+        const auto *inserted = static_cast<double *>(inserter->extract("radius", type));
+        if (inserted) onerad[itype] = MAX(onerad[itype], *inserted);
+      }
+    }
+  }
   MPI_Allreduce(onerad.data(), maxrad, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
 }
 

@@ -122,6 +122,12 @@ template <typename Nodes> class WindingSets : public Nodes {
   bool percolates(int64_t a) { return node(find(a)).percolates; }
 };
 
+// Grid indices need 64 bits in every LAMMPS_SIZES setting (bigint is 32 bits with
+// smallsmall), so they stay int64_t and travel as MPI_LONG_LONG, which the STUBS
+// library of serial LAMMPS builds defines too (MPI_INT64_T it does not).
+static_assert(sizeof(long long) == sizeof(int64_t), "MPI_LONG_LONG must carry int64_t");
+const MPI_Datatype GRID_INDEX_TYPE = MPI_LONG_LONG;
+
 // every rank's vector of int64, concatenated, on every rank
 std::vector<int64_t> allgather(MPI_Comm comm, const std::vector<int64_t> &mine)
 {
@@ -132,8 +138,9 @@ std::vector<int64_t> allgather(MPI_Comm comm, const std::vector<int64_t> &mine)
   MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
   for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
   std::vector<int64_t> all(displs[nprocs - 1] + counts[nprocs - 1]);
-  MPI_Allgatherv(mine.data(), count, MPI_INT64_T, all.data(), counts.data(), displs.data(),
-                 MPI_INT64_T, comm);
+  // the STUBS MPI_Allgatherv takes a non-const send buffer
+  MPI_Allgatherv(const_cast<int64_t *>(mine.data()), count, GRID_INDEX_TYPE, all.data(),
+                 counts.data(), displs.data(), GRID_INDEX_TYPE, comm);
   return all;
 }
 
@@ -391,7 +398,7 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
 
   Summary s{};
   s.ncells = static_cast<int64_t>(n_[0]) * n_[1] * n_[2];
-  MPI_Allreduce(&nvoid_local, &s.nvoid_cells, 1, MPI_INT64_T, MPI_SUM, comm_);
+  MPI_Allreduce(&nvoid_local, &s.nvoid_cells, 1, GRID_INDEX_TYPE, MPI_SUM, comm_);
   s.nvoids = static_cast<int64_t>(void_of.size());
   for (const auto &entry : void_of) {
     const Part &v = entry.second;
