@@ -492,6 +492,20 @@ TEST(HardCases, DeepOverlapIsFinite)
   EXPECT_TRUE(all_finite(lmp.gather("x")));
 }
 
+TEST(HardCases, CohesionTooStrongForTheStiffnessIsAnError)
+{
+  // delta_eq = (F_c / (k_n sqrt(R_eff)))^(2/3) = (0.3 / (1 * 0.5))^(2/3) = 0.71 > 0.25
+  Lammps lmp;
+  lmp.commands(two_grains(1.0, 1.0, 1.2));
+  lmp.commands("pair_style granular/rognon\npair_coeff * * kn 1 damp 0 cohesion 0.3 0.1\n"
+               "fix 1 all nve/sphere");
+  const auto message = lmp.error_of("run 0");
+  EXPECT_NE(message.find("cohesion 0.3 of types 1 1"), std::string::npos) << message;
+  EXPECT_NE(message.find("overlap of 0.711"), std::string::npos) << message;
+  // at k_n = 10 the overlap at rest, 0.153, is allowed
+  lmp.commands("pair_coeff * * kn 10 damp 0 cohesion 0.3 0.1\nrun 0 post no");
+}
+
 TEST(HardCases, CoincidentCentresAreAnErrorNamingTheAtoms)
 {
   // error->one() ends a run on one rank: use a single-rank instance

@@ -480,7 +480,18 @@ void PairGranularRognon::check_timestep()
       const double vrel = 2.0 * vmax_all;
       double overlap = pow(1.25 * meff * vrel * vrel / (p.kn * sqrt(reff)), 0.4);
       overlap_ratio = MAX(overlap_ratio, overlap / MIN(maxrad[i], maxrad[j]));
-      if (p.attracts()) overlap = MAX(overlap, rognon_equilibrium_overlap(p.kn, reff, p.fc));
+      if (p.attracts()) {
+        // grains at rest overlapping by most of a radius: Hertz' law no longer
+        // describes them, and their clusters collapse (neighbor lists overflow)
+        const double rest = rognon_equilibrium_overlap(p.kn, reff, p.fc);
+        if (rest > MAX_OVERLAP_RATIO * MIN(maxrad[i], maxrad[j]))
+          error->all(FLERR,
+                     "Pair granular/rognon: cohesion {} of types {} {} holds grains at rest at "
+                     "an overlap of {:.3g}, more than half the smaller radius {}: lower F_c or "
+                     "raise kn",
+                     p.fc, i, j, rest, MIN(maxrad[i], maxrad[j]));
+        overlap = MAX(overlap, rest);
+      }
       double t = BIG;
       if (overlap > 0.0) {
         const double a = sqrt(reff * overlap);
