@@ -193,8 +193,21 @@ def report(args):
         else:
             print(f"model {model}: fastest within max({TOLERANCE}, SE) at every ramp time: "
                   f"gc_kscale {best[0]:g} gc_dtscale {best[1]:g}, speed-up {best[2]:.2f}")
+    print("where the wall time of the reference runs goes (% of the ramp and hold):")
+    for model, shares in timing(args.out).items():
+        print(f"model {model}: " + ", ".join(f"{name} {value:.1f}" for name, value in shares.items()))
     plot(entries, args.out / "speed_vs_error.png")
     return 0
+
+
+def timing(out):
+    """Mean timing breakdown of the reference runs of each model."""
+    found = {}
+    for log in sorted(out.glob("m[1-4]/gc_kscale=1,gc_dtscale=1/*/log.settle")):
+        model = int(log.parts[-4][1:])
+        found.setdefault(model, []).append(gc_analysis.read_timing(log))
+    return {model: {name: sum(s[name] for s in shares) / len(shares) for name in shares[0]}
+            for model, shares in sorted(found.items())}
 
 
 def plot(entries, path):

@@ -170,6 +170,26 @@ def contact_overlaps(box, positions, diameters):
     return overlap[overlap > 0]
 
 
+def read_timing(path):
+    """Shares (in %) of Pair, Neigh, Comm, Output, Modify, Other in the longest run of a log."""
+    with open(path, encoding="utf-8") as handle:
+        lines = handle.read().splitlines()
+    runs, steps = [], None
+    for k, line in enumerate(lines):
+        if line.startswith("Loop time of"):
+            steps = int(line.split(" for ")[1].split()[0])
+        elif line.startswith("Section |") and steps is not None:
+            shares = {}
+            for row in lines[k + 2:k + 8]:
+                words = [w.strip() for w in row.split("|")]
+                if len(words) == 6:
+                    shares[words[0]] = float(words[5])
+            runs.append((steps, shares))
+    if not runs:
+        raise ValueError(f"{path}: no timing breakdown")
+    return max(runs, key=lambda run: run[0])[1]
+
+
 def mean_and_error(values):
     """Mean and standard error of the mean (nan where there are too few values)."""
     values = list(values)

@@ -110,6 +110,24 @@ class OverlapTest(unittest.TestCase):
         np.testing.assert_array_equal(positions[1], [4.0, 2.0, 3.0])
 
 
+class TimingTest(unittest.TestCase):
+    def test_breakdown_of_the_longest_run(self):
+        section = ("Section |  min time  |  avg time  |  max time  |%varavg| %total\n"
+                   "---------------------------------------------------------------\n"
+                   "Pair    | 1 | 1 | 1 |   0.0 | {pair}\nNeigh   | 1 | 1 | 1 |   0.0 |  0.12\n"
+                   "Comm    | 1 | 1 | 1 |   0.0 |  6.02\nOutput  | 1 | 1 | 1 |   0.0 |  0.07\n"
+                   "Modify  | 1 | 1 | 1 |   0.0 | 13.09\nOther   |   | 0.5 |  |     |  1.12\n")
+        with tempfile.TemporaryDirectory() as folder:
+            log = pathlib.Path(folder) / "log.settle"
+            log.write_text("Loop time of 0.002 on 1 procs for 100 steps with 1000 atoms\n\n"
+                           + section.format(pair="10.0") +
+                           "Loop time of 48.9 on 1 procs for 200000 steps with 1000 atoms\n\n"
+                           + section.format(pair="79.58"))
+            shares = gc_analysis.read_timing(log)
+        self.assertEqual(shares["Pair"], 79.58)
+        self.assertEqual(sorted(shares), ["Comm", "Modify", "Neigh", "Other", "Output", "Pair"])
+
+
 class StiffnessChoiceTest(unittest.TestCase):
     @staticmethod
     def entry(kscale, dtscale, tau, error):
