@@ -21,8 +21,13 @@ max(0.005, its standard error) at every ramp time, together with every
 setting between it and the reference.  It writes OUT/table.tsv,
 OUT/table.rst (for doc/Speed_benchmarks.rst) and OUT/speed_vs_error.png.
 
+'check' runs each model's chosen setting and the reference at a longer
+ramp (OUT/m<M>-reference, OUT/m<M>-chosen under its own folder) and prints
+the error there, as 'report' would.
+
   bench/stiffness_dt.py run --out build/stiffness --jobs 2
   bench/stiffness_dt.py report build/stiffness
+  bench/stiffness_dt.py check build/stiffness --out build/stiffness-check --tau 10000
 """
 
 import argparse
@@ -65,6 +70,31 @@ def run(args):
                 "--every", str(args.every),
                 "--grid", "gc_kscale", *args.kscale, "--grid", "gc_dtscale", *DTSCALES[model]]
         status |= sweep.main(argv)
+    return status
+
+
+def check(args):
+    """The chosen setting of each model and the reference at the --tau ramp times."""
+    entries = summarise(args.study)
+    status = 0
+    for model in args.models:
+        best = choose(entries, model)
+        if best is None:
+            print(f"model {model}: no chosen setting to check")
+            continue
+        for name, (kscale, dtscale) in (("reference", (1.0, 1.0)), ("chosen", best[:2])):
+            argv = ["--models", str(model), "--tau", *map(str, args.tau),
+                    "--seeds", *map(str, args.seeds), "--n", str(args.n),
+                    "--hold", f"{HOLD[model]:g}", "--jobs", str(args.jobs), "--np", str(args.np),
+                    "--lmp", str(args.lmp), "--out", str(args.out / f"m{model}-{name}"),
+                    "--every", str(args.every), "--grid", "gc_kscale", f"{kscale:g}",
+                    "--grid", "gc_dtscale", f"{dtscale:g}"]
+            status |= sweep.main(argv)
+    for e in summarise(args.out):
+        print(f"model {e['model']} tau_ramp {e['tau_ramp']:g} gc_kscale {e['kscale']:g} "
+              f"gc_dtscale {e['dtscale']:g}: phi {e['phi']:.4f} +- {e['phi_se']:.4f}, error "
+              f"{e['error']:+.4f} +- {e['error_se']:.4f} ({'within' if e['within'] else 'OUTSIDE'}"
+              f" the tolerance), speed-up {e['speedup']:.2f}")
     return status
 
 
@@ -257,9 +287,18 @@ def main(argv=None):
     sweep.add_run_options(study, every=600.0)
     table = verbs.add_parser("report", help="table, choice and figure of a study folder")
     table.add_argument("out", type=pathlib.Path)
+    longer = verbs.add_parser("check", help="the chosen settings at a longer ramp")
+    longer.add_argument("study", type=pathlib.Path, help="folder of the study")
+    longer.add_argument("--out", type=pathlib.Path, default=ROOT / "build/stiffness-check")
+    longer.add_argument("--models", type=int, nargs="+", default=[4, 2, 3, 1],
+                        choices=[1, 2, 3, 4])
+    longer.add_argument("--tau", type=float, nargs="+", default=[10000.0])
+    longer.add_argument("--seeds", type=int, nargs="+", default=[1, 2])
+    longer.add_argument("--n", type=int, default=1000)
+    sweep.add_run_options(longer, every=600.0)
     args = parser.parse_args(argv)
     args.out = args.out.resolve()
-    return run(args) if args.verb == "run" else report(args)
+    return {"run": run, "report": report, "check": check}[args.verb](args)
 
 
 if __name__ == "__main__":
