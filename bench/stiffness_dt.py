@@ -192,6 +192,41 @@ def text(value):
     return f"{value:.4g}" if isinstance(value, float) else str(value)
 
 
+def condensed_table(entries):
+    """RST table for the doc: per model the time-step ladder at k_n = 1000, the stiffness
+    ladder at the reference's steps per contact time and the chosen setting, with the
+    errors at both ramp times (* = outside the tolerance; the reference row gives phi)."""
+    taus = sorted({e["tau_ramp"] for e in entries})
+    rows = []
+    for model in sorted({e["model"] for e in entries}):
+        own = {(e["kscale"], e["dtscale"], e["tau_ramp"]): e for e in entries if e["model"] == model}
+        best = choose(entries, model)
+        settings = sorted({(k, d) for k, d, _ in own if k == 1.0 or d == 1.0
+                           or (best and (k, d) == best[:2])}, key=lambda s: (-s[0], s[1]))
+        for kscale, dtscale in settings:
+            first = next(own[(kscale, dtscale, tau)] for tau in taus if (kscale, dtscale, tau) in own)
+            cells = [f"{model}", f"{1000 * kscale:g}", f"{first['dt']:.3g} ({first['steps_per_contact']:.0f})"]
+            for tau in taus:
+                e = own.get((kscale, dtscale, tau))
+                if e is None:
+                    cells.append("")
+                elif (kscale, dtscale) == (1.0, 1.0):     # the reference: its own value
+                    cells.append(f"phi = {e['phi']:.4f} +- {e['phi_se']:.4f}")
+                else:
+                    cells.append(f"{e['error']:+.4f} +- {e['error_se']:.4f}"
+                                 + ("" if e["within"] else " \\*"))
+            cells += [f"{first['overlap_mean']:.2g} / {first['overlap_max']:.2g}",
+                      f"{first['speedup']:.2f}" + (" (chosen)" if best and (kscale, dtscale) == best[:2]
+                                                    else "")]
+            rows.append(cells)
+    header = ["model", "k_n", "dt (steps per t_c)", *[f"error at tau_ramp {tau:g}" for tau in taus],
+              "overlap mean / max", "speed-up"]
+    lines = [".. list-table::", "   :header-rows: 1", ""]
+    for cells in [header] + rows:
+        lines += [f"   * - {cells[0]}"] + [f"     - {cell}" for cell in cells[1:]]
+    return "\n".join(lines) + "\n"
+
+
 def report(args):
     entries = summarise(args.out)
     if not entries:
@@ -201,18 +236,7 @@ def report(args):
         handle.write("\t".join(COLUMNS) + "\n")
         for entry in entries:
             handle.write("\t".join(text(entry[c]) for c in COLUMNS) + "\n")
-    rst = [".. list-table::", "   :header-rows: 1", "",
-           "   * - model", "     - tau_ramp", "     - k_n", "     - dt (steps/t_c)",
-           "     - phi_settled", "     - error", "     - overlap mean / max",
-           "     - speed-up (steps)", "     - speed-up (wall)"]
-    for e in entries:
-        rst += [f"   * - {e['model']}", f"     - {e['tau_ramp']:g}", f"     - {e['k_n']:g}",
-                f"     - {e['dt']:.3g} ({e['steps_per_contact']:.0f})",
-                f"     - {e['phi']:.4f} +- {e['phi_se']:.4f}",
-                f"     - {e['error']:+.4f} +- {e['error_se']:.4f}" + ("" if e["within"] else " \\*"),
-                f"     - {e['overlap_mean']:.2g} / {e['overlap_max']:.2g}",
-                f"     - {e['speedup']:.2f}", f"     - {e['wall_speedup']:.2f}"]
-    (args.out / "table.rst").write_text("\n".join(rst) + "\n", encoding="utf-8")
+    (args.out / "table.rst").write_text(condensed_table(entries), encoding="utf-8")
     print("\t".join(COLUMNS))
     for entry in entries:
         print("\t".join(text(entry[c]) for c in COLUMNS))
