@@ -258,6 +258,9 @@ def timing(out):
     """Mean timing breakdown of the reference runs of each model."""
     found = {}
     for log in sorted(out.glob("m[1-4]/gc_kscale=1,gc_dtscale=1/*/log.settle")):
+        table = log.parent / "settle.dat"
+        if not (table.exists() and gc_analysis.read_table(table).complete()):
+            continue     # a run still going (or failed) has no breakdown of its ramp yet
         model = int(log.parts[-4][1:])
         found.setdefault(model, []).append(gc_analysis.read_timing(log))
     return {model: {name: sum(s[name] for s in shares) / len(shares) for name in shares[0]}

@@ -6,8 +6,9 @@ settle.dat, settle.voids.grid).  Runs go --jobs at a time, each on --np MPI
 ranks.  A run whose table reaches tau_ramp + hold is not run again, so an
 interrupted sweep resumes where it stopped: unfinished runs start over, or,
 with --restart-every STEPS, continue from their newest restart file
-(settle.restart.<step>; the two newest are kept, the log of a continuation is
-log.settle.<step>, wall_s adds up the wall time of all parts).
+(settle.restart.<step>; the two newest are kept while a run goes, none once it
+is done; the log of a continuation is log.settle.<step>, wall_s adds up the
+wall time of all parts).
 Progress is printed every --every seconds; the results are written to
 OUT/results.tsv.
 
@@ -87,13 +88,18 @@ class Run:
         files = self.folder.glob("settle.restart.*")
         return sorted((f for f in files if f.suffix[1:].isdigit()), key=lambda f: int(f.suffix[1:]))
 
+    def prune_restarts(self, keep=2):
+        """Delete all but the newest `keep` restart files (all once the run is done)."""
+        restarts = self.restart_files()
+        for old in restarts[:len(restarts) - keep] if keep else restarts:
+            old.unlink()
+
     def start(self):
         self.folder.mkdir(parents=True, exist_ok=True)
         restarts = self.restart_files()
         wall = self.folder / "wall_s"
         if self.restarts and restarts and self.table() is not None:
-            for old in restarts[:-2]:
-                old.unlink()
+            self.prune_restarts()
             step = restarts[-1].suffix[1:]
             command = self.command + ["-log", f"log.settle.{step}", "-var", "resume", step]
             self.earlier_wall = float(wall.read_text()) if wall.exists() else 0.0
@@ -124,6 +130,8 @@ class Run:
         """Wait for the process; True when it ran to the end."""
         _, stderr = self.process.communicate()
         self.record_wall()
+        if self.done():
+            self.prune_restarts(keep=0)
         if self.process.returncode != 0 or not self.done():
             sys.stderr.write(f"sweep: {self.folder} failed (exit {self.process.returncode}); "
                              f"see {self.folder / 'log.settle'}\n{stderr.decode(errors='replace')}")
@@ -248,6 +256,7 @@ def main(argv=None):
             last_report = time.time()
             for run in active:
                 run.record_wall()
+                run.prune_restarts()
             print("sweep: running " + ", ".join(f"{r.folder.relative_to(args.out)} {100 * r.progress():.0f}%"
                                                 for r in active) + f"; {len(todo)} waiting",
                   flush=True)

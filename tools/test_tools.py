@@ -249,6 +249,9 @@ class SweepAndPlotsTest(unittest.TestCase):
                 calls.write(var["model"] + " " + var["tau"] + " " + var["hold"] + " "
                             + var.get("resume", "-") + " " + words[words.index("-log") + 1]
                             + "\\n")
+            if "resume" in var:      # the restart files a continuation finds
+                pathlib.Path("seen").write_text(" ".join(sorted(
+                    f.name for f in pathlib.Path(".").glob("settle.restart.*"))))
             if "nrestart" in var and "resume" not in var:   # stopped after three restart files
                 lines = pathlib.Path("settle.dat").read_text().splitlines()
                 pathlib.Path("settle.dat").write_text("\\n".join(lines[:3]) + "\\n")
@@ -322,14 +325,15 @@ class SweepAndPlotsTest(unittest.TestCase):
         first_wall = float((folder / "wall_s").read_text())
         self.assertEqual(sweep.main(argv), 0)
         self.assertEqual(self.calls(), ["4 100 50 - log.settle", "4 100 50 500 log.settle.500"])
-        self.assertEqual(sorted(f.name for f in folder.glob("settle.restart.*")),
-                         ["settle.restart.250", "settle.restart.500"])
+        self.assertEqual((folder / "seen").read_text(), "settle.restart.250 settle.restart.500")
+        self.assertFalse(list(folder.glob("settle.restart.*")), "a finished run keeps none")
         self.assertGreaterEqual(float((folder / "wall_s").read_text()), first_wall)
         rows = sweep.read_results(self.path / "long/results.tsv")
         self.assertEqual(len(rows), 1)
         self.assertEqual(sweep.main(argv), 0)
         self.assertEqual(len(self.calls()), 2, "a finished run was continued again")
         # without --restart-every an unfinished run starts over, stale restart files go
+        (folder / "settle.restart.700").write_text("restart")
         (folder / "settle.dat").write_text("\n".join(
             (folder / "settle.dat").read_text().splitlines()[:3]) + "\n")
         self.assertEqual(sweep.main(argv[:10] + argv[12:]), 0)
