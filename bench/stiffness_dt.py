@@ -82,7 +82,10 @@ def check(args):
         if best is None:
             print(f"model {model}: no chosen setting to check")
             continue
-        for name, (kscale, dtscale) in (("reference", (1.0, 1.0)), ("chosen", best[:2])):
+        settings = [("reference", (1.0, 1.0))]
+        if best[:2] != (1.0, 1.0):
+            settings.append(("chosen", best[:2]))
+        for name, (kscale, dtscale) in settings:
             argv = ["--models", str(model), "--tau", *map(str, args.tau),
                     "--seeds", *map(str, args.seeds), "--n", str(args.n),
                     "--hold", f"{HOLD[model]:g}", "--jobs", str(args.jobs), "--np", str(args.np),
@@ -166,14 +169,15 @@ def choose(entries, model):
     taus = {e["tau_ramp"] for e in own}
     settings = {(e["kscale"], e["dtscale"]) for e in own}
 
-    def passes(kscale, dtscale):
-        at = [e for e in own if (e["kscale"], e["dtscale"]) == (kscale, dtscale)]
-        return len(at) == len(taus) and all(e["within"] for e in at)
+    def at(kscale, dtscale):
+        return [e for e in own if (e["kscale"], e["dtscale"]) == (kscale, dtscale)]
 
     best = None
     for kscale, dtscale in settings:
+        # the candidate at every ramp time; the settings on its path at those they were run at
         path = [(k, d) for k, d in settings if kscale <= k <= 1.0 and d <= dtscale]
-        if kscale > 1.0 or not all(passes(k, d) for k, d in path):
+        if kscale > 1.0 or len(at(kscale, dtscale)) != len(taus) or \
+                not all(e["within"] for k, d in path for e in at(k, d)):
             continue
         speedup = dtscale / kscale ** (1.0 / 3.0)
         if best is None or speedup > best[2]:
