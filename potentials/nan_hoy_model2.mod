@@ -1,7 +1,8 @@
 # Nan & Hoy model 2: Hertz + viscoelastic damping with sliding, rolling and
 # twisting friction (mu = 0.5 each), no cohesion.  Paper: phi_settled ~ 0.60.
 # Include after the atoms exist:  include ${potentials}/nan_hoy_model2.mod
-# Overrides: gc_kscale, gc_dtscale, gc_kn, gc_damp, gc_kt, gc_xgt, gc_mu, gc_kr, gc_gr, gc_mur, gc_twisting
+# Overrides: gc_fast, gc_kscale, gc_dtscale, gc_kn, gc_damp, gc_kt, gc_xgt, gc_mu,
+# gc_kr, gc_gr, gc_mur, gc_twisting
 # (gc_mu: sliding and marshall twisting; gc_mur: rolling, default gc_mu;
 # gc_twisting: marshall or "sds K G MU").
 # Stiffness scale (doc/Speed_benchmarks.rst): k_n = 1000 gc_kscale; the other
@@ -10,6 +11,11 @@
 # at its characteristic load (F_c, or P_targ d^2 without cohesion) and only
 # makes it slower by gc_kscale^(-1/3); gc_dt, the suggested time step, is
 # 0.01 gc_dtscale gc_kscale^(-1/3).
+# gc_fast 1: the cheapest setting of the stiffness and time-step study
+# (doc/Speed_benchmarks.rst) whose phi_settled stays within 0.005 of the
+# reference at tau_ramp 100 and 1000 (k_n 100, dt 0.086: 8.6 times fewer steps)
+variable        gc_fast  index 0
+if "${gc_fast} == 1" then "variable gc_kscale index 0.1" "variable gc_dtscale index 4"
 variable        gc_kscale index 1.0
 variable        gc_dtscale index 1.0
 variable        gc_dt    index $(0.01*v_gc_dtscale/v_gc_kscale^(1.0/3.0):%.15g)

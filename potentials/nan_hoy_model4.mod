@@ -2,15 +2,21 @@
 # sliding, rolling and twisting friction (mu = 0.5 each).  Paper: phi_settled
 # falls with the ramp time, 0.135 + 0.300 / (1 + 0.098 ln(1 + tau_ramp/2.2e4)).
 # Include after the atoms exist:  include ${potentials}/nan_hoy_model4.mod
-# Overrides: gc_kscale, gc_dtscale, gc_kn, gc_damp, gc_Fc, gc_D, gc_kt, gc_xgt, gc_mu, gc_kr, gc_gr, gc_mur,
-# gc_fncrit, gc_twisting (gc_mu: sliding and marshall twisting; gc_mur: rolling,
-# default gc_mu; gc_fncrit: shifted or net; gc_twisting: marshall or "sds K G MU").
+# Overrides: gc_fast, gc_kscale, gc_dtscale, gc_kn, gc_damp, gc_Fc, gc_D, gc_kt,
+# gc_xgt, gc_mu, gc_kr, gc_gr, gc_mur, gc_fncrit, gc_twisting (gc_mu: sliding and
+# marshall twisting; gc_mur: rolling, default gc_mu; gc_fncrit: shifted or net;
+# gc_twisting: marshall or "sds K G MU").
 # Stiffness scale (doc/Speed_benchmarks.rst): k_n = 1000 gc_kscale; the other
 # stiffnesses and the damping scale as gc_kscale^(2/3) and the cohesion range
 # as gc_kscale^(-2/3), which keeps every contact's force law and damping ratio
 # at its characteristic load (F_c, or P_targ d^2 without cohesion) and only
 # makes it slower by gc_kscale^(-1/3); gc_dt, the suggested time step, is
 # 0.01 gc_dtscale gc_kscale^(-1/3).
+# gc_fast 1: keeps the reference: the stiffness and time-step study
+# (doc/Speed_benchmarks.rst) found no cheaper setting within 0.005 (dt 0.02:
+# +0.002 +- 0.002 at tau_ramp 100, -0.007 +- 0.003 at 1000; softer grains
+# settle 0.007 - 0.02 looser)
+variable        gc_fast  index 0
 variable        gc_kscale index 1.0
 variable        gc_dtscale index 1.0
 variable        gc_dt    index $(0.01*v_gc_dtscale/v_gc_kscale^(1.0/3.0):%.15g)
