@@ -280,14 +280,20 @@ def plot(entries, path):
     figure, axes = plt.subplots(1, len(models), figsize=(4.2 * len(models), 4.0), squeeze=False)
     kscales = sorted({e["kscale"] for e in entries}, reverse=True)
     colours = plt.cm.viridis([k / max(1, len(kscales) - 1) for k in range(len(kscales))])
-    markers = {1.0: "o", 2.0: "s", 4.0: "^", 8.0: "D"}
+    markers = {0.5: "*", 1.0: "o", 2.0: "s", 3.0: "v", 4.0: "^", 8.0: "D"}
+    span = 0.05     # errors beyond +-span are drawn at the edge, as arrows
     for axis, model in zip(axes[0], models):
         axis.axvspan(-TOLERANCE, TOLERANCE, color="0.9")
         for e in (e for e in entries if e["model"] == model):
             colour = colours[kscales.index(e["kscale"])]
+            fill = colour if e["tau_ramp"] < 500 else "none"
+            if abs(e["error"]) > span:
+                axis.plot(math.copysign(span, e["error"]), 1.0 / e["speedup"],
+                          ">" if e["error"] > 0 else "<", color=colour, mfc=fill, ms=5)
+                continue
             axis.errorbar(e["error"], 1.0 / e["speedup"], xerr=e["error_se"], fmt=markers.get(
-                e["dtscale"], "x"), color=colour, mfc=colour if e["tau_ramp"] < 500 else "none",
-                ms=5, lw=0.8)
+                e["dtscale"], "x"), color=colour, mfc=fill, ms=5, lw=0.8)
+        axis.set_xlim(-1.1 * span, 1.1 * span)
         axis.set_yscale("log")
         axis.set_xlabel("phi_settled - reference")
         axis.set_title(f"model {model}")
@@ -297,7 +303,8 @@ def plot(entries, path):
     handles += [plt.Line2D([], [], color="k", marker=m, ls="", mfc="none", label=f"dtscale {d:g}")
                 for d, m in markers.items()]
     axes[0][-1].legend(handles=handles, fontsize="x-small", loc="best")
-    figure.suptitle("filled: tau_ramp 100, open: tau_ramp 1000; grey: |error| < 0.005",
+    figure.suptitle("filled: tau_ramp 100, open: tau_ramp 1000; grey: |error| < 0.005; "
+                    "arrows: errors beyond 0.05",
                     fontsize="small")
     figure.tight_layout()
     figure.savefig(path, dpi=110)
