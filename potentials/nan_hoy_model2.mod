@@ -11,11 +11,12 @@
 # at its characteristic load (F_c, or P_targ d^2 without cohesion) and only
 # makes it slower by gc_kscale^(-1/3); gc_dt, the suggested time step, is
 # 0.01 gc_dtscale gc_kscale^(-1/3).
-# gc_fast 1: the cheapest setting of the stiffness and time-step study
-# (doc/Speed_benchmarks.rst) whose phi_settled stays within 0.005 of the
-# reference at tau_ramp 100 and 1000 (k_n 100, dt 0.086: 8.6 times fewer steps)
+# gc_fast 1: dt 0.02, 2 times fewer steps, within 0.005 of the reference at
+# tau_ramp 100, 1000 and 1e4 (doc/Speed_benchmarks.rst); the study's cheaper
+# choice for tau_ramp 100 and 1000 (k_n 100, dt 0.086) settles +0.013 denser
+# at tau_ramp 1e4, dt 0.04 +0.006
 variable        gc_fast  index 0
-if "${gc_fast} == 1" then "variable gc_kscale index 0.1" "variable gc_dtscale index 4"
+if "${gc_fast} == 1" then "variable gc_dtscale index 2"
 variable        gc_kscale index 1.0
 variable        gc_dtscale index 1.0
 variable        gc_dt    index $(0.01*v_gc_dtscale/v_gc_kscale^(1.0/3.0):%.15g)

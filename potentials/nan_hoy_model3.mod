@@ -10,7 +10,8 @@
 # 0.01 gc_dtscale gc_kscale^(-1/3).
 # gc_fast 1: the cheapest setting of the stiffness and time-step study
 # (doc/Speed_benchmarks.rst) whose phi_settled stays within 0.005 of the
-# reference at tau_ramp 100 and 1000 (k_n 1000, dt 0.02: 2 times fewer steps)
+# reference at tau_ramp 100 and 1000 and within the seed scatter at 1e4 (k_n
+# 1000, dt 0.02: 2 times fewer steps)
 variable        gc_fast  index 0
 if "${gc_fast} == 1" then "variable gc_kscale index 1.0" "variable gc_dtscale index 2"
 variable        gc_kscale index 1.0
