@@ -60,16 +60,25 @@ def contact_time(model, kscale):
     return math.pi * math.sqrt(0.5 / stiffness)
 
 
+def time_step(kscale, dtscale):
+    """The parameter sets' gc_dt."""
+    return 0.01 * dtscale / kscale ** (1.0 / 3.0)
+
+
+def sweep_argv(args, model, out, kscales, dtscales):
+    """tools/sweep.py arguments for one model over a kscale x dtscale grid."""
+    return ["--models", str(model), "--tau", *map(str, args.tau),
+            "--seeds", *map(str, args.seeds), "--n", str(args.n),
+            "--hold", f"{HOLD[model]:g}", "--jobs", str(args.jobs), "--np", str(args.np),
+            "--lmp", str(args.lmp), "--out", str(out), "--every", str(args.every),
+            "--grid", "gc_kscale", *kscales, "--grid", "gc_dtscale", *dtscales]
+
+
 def run(args):
     status = 0
     for model in args.models:
-        argv = ["--models", str(model), "--tau", *map(str, args.tau),
-                "--seeds", *map(str, args.seeds), "--n", str(args.n),
-                "--hold", f"{HOLD[model]:g}", "--jobs", str(args.jobs), "--np", str(args.np),
-                "--lmp", str(args.lmp), "--out", str(args.out / f"m{model}"),
-                "--every", str(args.every),
-                "--grid", "gc_kscale", *args.kscale, "--grid", "gc_dtscale", *DTSCALES[model]]
-        status |= sweep.main(argv)
+        status |= sweep.main(sweep_argv(args, model, args.out / f"m{model}", args.kscale,
+                                        DTSCALES[model]))
     return status
 
 
@@ -86,13 +95,8 @@ def check(args):
         if best[:2] != (1.0, 1.0):
             settings.append(("chosen", best[:2]))
         for name, (kscale, dtscale) in settings:
-            argv = ["--models", str(model), "--tau", *map(str, args.tau),
-                    "--seeds", *map(str, args.seeds), "--n", str(args.n),
-                    "--hold", f"{HOLD[model]:g}", "--jobs", str(args.jobs), "--np", str(args.np),
-                    "--lmp", str(args.lmp), "--out", str(args.out / f"m{model}-{name}"),
-                    "--every", str(args.every), "--grid", "gc_kscale", f"{kscale:g}",
-                    "--grid", "gc_dtscale", f"{dtscale:g}"]
-            status |= sweep.main(argv)
+            status |= sweep.main(sweep_argv(args, model, args.out / f"m{model}-{name}",
+                                            [f"{kscale:g}"], [f"{dtscale:g}"]))
     for e in summarise(args.out):
         print(f"model {e['model']} tau_ramp {e['tau_ramp']:g} gc_kscale {e['kscale']:g} "
               f"gc_dtscale {e['dtscale']:g}: phi {e['phi']:.4f} +- {e['phi_se']:.4f}, error "
@@ -132,7 +136,7 @@ def summarise(out):
         phi, phi_se = gc_analysis.mean_and_error(r["phi_settled"] for r in rows)
         shapes = [overlaps(run_folder(folder, r)) for folder, r in found]
         wall = sum(r["wall_s"] for r in rows) / len(rows)
-        dt = 0.01 * dtscale / kscale ** (1.0 / 3.0)
+        dt = time_step(kscale, dtscale)
         entries.append({
             "model": model, "tau_ramp": tau, "kscale": kscale, "dtscale": dtscale,
             "k_n": 1000.0 * kscale, "dt": dt, "steps_per_contact": contact_time(model, kscale) / dt,
@@ -179,7 +183,7 @@ def choose(entries, model):
         if kscale > 1.0 or len(at(kscale, dtscale)) != len(taus) or \
                 not all(e["within"] for k, d in path for e in at(k, d)):
             continue
-        speedup = dtscale / kscale ** (1.0 / 3.0)
+        speedup = time_step(kscale, dtscale) / time_step(1.0, 1.0)
         if best is None or speedup > best[2]:
             best = (kscale, dtscale, speedup)
     return best
@@ -203,13 +207,16 @@ def condensed_table(entries):
     taus = sorted({e["tau_ramp"] for e in entries})
     rows = []
     for model in sorted({e["model"] for e in entries}):
-        own = {(e["kscale"], e["dtscale"], e["tau_ramp"]): e for e in entries if e["model"] == model}
+        own = {(e["kscale"], e["dtscale"], e["tau_ramp"]): e
+               for e in entries if e["model"] == model}
         best = choose(entries, model)
         settings = sorted({(k, d) for k, d, _ in own if k == 1.0 or d == 1.0
                            or (best and (k, d) == best[:2])}, key=lambda s: (-s[0], s[1]))
         for kscale, dtscale in settings:
-            first = next(own[(kscale, dtscale, tau)] for tau in taus if (kscale, dtscale, tau) in own)
-            cells = [f"{model}", f"{1000 * kscale:g}", f"{first['dt']:.3g} ({first['steps_per_contact']:.0f})"]
+            first = next(own[(kscale, dtscale, tau)] for tau in taus
+                         if (kscale, dtscale, tau) in own)
+            cells = [f"{model}", f"{1000 * kscale:g}",
+                     f"{first['dt']:.3g} ({first['steps_per_contact']:.0f})"]
             for tau in taus:
                 e = own.get((kscale, dtscale, tau))
                 if e is None:
@@ -219,9 +226,9 @@ def condensed_table(entries):
                 else:
                     cells.append(f"{e['error']:+.4f} +- {e['error_se']:.4f}"
                                  + ("" if e["within"] else " \\*"))
+            chosen = best is not None and (kscale, dtscale) == best[:2]
             cells += [f"{first['overlap_mean']:.2g} / {first['overlap_max']:.2g}",
-                      f"{first['speedup']:.2f}" + (" (chosen)" if best and (kscale, dtscale) == best[:2]
-                                                    else "")]
+                      f"{first['speedup']:.2f}" + (" (chosen)" if chosen else "")]
             rows.append(cells)
     header = ["model", "k_n", "dt (steps per t_c)", *[f"error at tau_ramp {tau:g}" for tau in taus],
               "overlap mean / max", "speed-up"]
@@ -253,7 +260,8 @@ def report(args):
                   f"gc_kscale {best[0]:g} gc_dtscale {best[1]:g}, speed-up {best[2]:.2f}")
     print("where the wall time of the reference runs goes (% of the ramp and hold):")
     for model, shares in timing(args.out).items():
-        print(f"model {model}: " + ", ".join(f"{name} {value:.1f}" for name, value in shares.items()))
+        print(f"model {model}: "
+              + ", ".join(f"{name} {value:.1f}" for name, value in shares.items()))
     plot(entries, args.out / "speed_vs_error.png")
     return 0
 

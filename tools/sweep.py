@@ -177,7 +177,7 @@ def read_results(path):
 
 
 def add_run_options(parser, every):
-    """How the runs are run: --jobs, --np, --lmp, --every (shared by the tools that drive sweeps)."""
+    """--jobs, --np, --lmp, --every: how runs are run (shared by the tools that drive sweeps)."""
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
                         help="runs at the same time")
     parser.add_argument("--np", type=int, default=1, help="MPI ranks per run")
@@ -209,7 +209,8 @@ def parse_args(argv):
     args = parser.parse_args(argv)
     if args.restart_every < 0:
         parser.error("--restart-every must not be negative")
-    if args.jobs < 1 or args.np < 1 or args.n < 2 or args.hold < 0 or (args.dt is not None and args.dt <= 0):
+    if (args.jobs < 1 or args.np < 1 or args.n < 2 or args.hold < 0
+            or (args.dt is not None and args.dt <= 0)):
         parser.error("--jobs, --np, --n, --hold and --dt must be positive")
     if any(tau <= 0 for tau in args.tau):
         parser.error("--tau values must be positive")
@@ -248,7 +249,8 @@ def main(argv=None):
             failed += not run.finish()
             if run.done():
                 settled = run.table().settled()
-                print(f"sweep: finished {run.folder.relative_to(args.out)}: phi {settled['phi']:.4f} "
+                print(f"sweep: finished {run.folder.relative_to(args.out)}: "
+                      f"phi {settled['phi']:.4f} "
                       f"f_v {settled['f_v']:.4f} N_dv {settled['N_dv']:g} "
                       f"structural {settled['N_structural']:g}", flush=True)
             write_results(args.out / "results.tsv", runs, grid_names)
@@ -257,9 +259,9 @@ def main(argv=None):
             for run in active:
                 run.record_wall()
                 run.prune_restarts()
-            print("sweep: running " + ", ".join(f"{r.folder.relative_to(args.out)} {100 * r.progress():.0f}%"
-                                                for r in active) + f"; {len(todo)} waiting",
-                  flush=True)
+            print("sweep: running " + ", ".join(
+                f"{r.folder.relative_to(args.out)} {100 * r.progress():.0f}%" for r in active)
+                + f"; {len(todo)} waiting", flush=True)
     rows = write_results(args.out / "results.tsv", runs, grid_names)
     print(f"sweep: {len(rows)} of {len(runs)} runs in {args.out / 'results.tsv'}", flush=True)
     return 1 if failed else 0
