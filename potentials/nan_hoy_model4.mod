@@ -15,7 +15,7 @@
 # gc_fast 1: keeps the reference: the stiffness and time-step study
 # (doc/Speed_benchmarks.rst) found no cheaper setting within 0.005 (dt 0.02:
 # +0.002 +- 0.002 at tau_ramp 100, -0.007 +- 0.003 at 1000; softer grains
-# settle 0.007 - 0.02 looser)
+# settle 0.005 - 0.02 denser)
 variable        gc_fast  index 0
 variable        gc_kscale index 1.0
 variable        gc_dtscale index 1.0
