@@ -69,8 +69,7 @@ def sweep_argv(args, model, out, kscales, dtscales):
     """tools/sweep.py arguments for one model over a kscale x dtscale grid."""
     return ["--models", str(model), "--tau", *map(str, args.tau),
             "--seeds", *map(str, args.seeds), "--n", str(args.n),
-            "--hold", f"{HOLD[model]:g}", "--jobs", str(args.jobs), "--np", str(args.np),
-            "--lmp", str(args.lmp), "--out", str(out), "--every", str(args.every),
+            "--hold", f"{HOLD[model]:g}", "--out", str(out), *sweep.run_options_argv(args),
             "--grid", "gc_kscale", *kscales, "--grid", "gc_dtscale", *dtscales]
 
 

@@ -91,9 +91,7 @@ def knob_values(knob, base):
 def sweep_argv(args, out, models, extra, varied=None):
     argv = ["--models", *map(str, models), "--tau", *map(str, args.tau),
             "--seeds", *map(str, args.seeds), "--n", str(args.n), "--hold", str(args.hold),
-            "--jobs", str(args.jobs),
-            "--np", str(args.np), "--out", str(out),
-            "--lmp", str(args.lmp), "--every", str(args.every)]
+            "--out", str(out), *sweep.run_options_argv(args)]
     if args.dt is not None:
         argv += ["--dt", str(args.dt)]
     for name, value in args.var:

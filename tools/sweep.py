@@ -16,14 +16,25 @@ OUT/results.tsv.
 values of in.settle variables as well: each combination is a sweep folder of
 its own, OUT/NAME=V1,NAME2=W1/, and results.tsv gets a column per NAME.
 
+--slurm FILE writes a Slurm job-array script instead of running anything:
+array task I runs run I of the sweep (this tool with --task I, on --np ranks
+through --launcher), so the folders, the skipping of finished runs and the
+restart continuation are those of a local sweep; resubmitting the script
+finishes what is unfinished.  --sbatch KEY=VALUE adds "#SBATCH --KEY=VALUE".
+Once the array is done, the same command without --slurm runs nothing and
+writes results.tsv of all runs.
+
   tools/sweep.py --models 1 2 3 4 --tau 100 1000 10000 --n 2000 --jobs 2
   tools/sweep.py --models 2 4 --tau 100 --grid gc_damp 5 20 200 --seeds 1 2
+  tools/sweep.py --models 4 --tau 1e4 1e5 --seeds 1 2 3 --np 8 --restart-every 200000 \
+      --slurm m4.sbatch --sbatch time=24:00:00 --sbatch partition=long
 """
 
 import argparse
 import itertools
 import os
 import pathlib
+import shlex
 import subprocess
 import sys
 import time
@@ -65,7 +76,7 @@ class Run:
         self.hold = float(variables["hold"])
         self.command = []
         if args.np > 1:
-            self.command += ["mpirun", "-np", str(args.np), "--oversubscribe"]
+            self.command += shlex.split(args.launcher.format(np=args.np))
         self.command += [str(args.lmp), "-in", str(ROOT / "examples/settling/in.settle"),
                          "-screen", "none"]
         for name, value in variables.items():
@@ -152,13 +163,48 @@ class Run:
 def write_results(path, runs, grid_names=()):
     rows = [run.result() for run in runs if run.done()]
     columns = (*grid_names, *RESULT_COLUMNS)
-    with open(path, "w", encoding="utf-8") as handle:
+    # written aside and renamed: array tasks that finish together never mix their tables
+    partial = path.with_name(f".{path.name}.{os.getpid()}")
+    with open(partial, "w", encoding="utf-8") as handle:
         handle.write("\t".join(columns) + "\n")
         for row in sorted(rows, key=lambda r: tuple(str(r[c]) for c in grid_names)
                           + (r["model"], r["tau_ramp"], r["seed"])):
             handle.write("\t".join(row[c] if isinstance(row[c], str) else f"{row[c]:g}"
                                     for c in columns) + "\n")
+    os.replace(partial, path)
     return rows
+
+
+def without_slurm_options(argv):
+    """The command line of an array task: argv without --slurm and --sbatch."""
+    kept, skip = [], False
+    for word in argv:
+        if skip:
+            skip = False
+        elif word in ("--slurm", "--sbatch"):
+            skip = True
+        elif not word.startswith(("--slurm=", "--sbatch=")):
+            kept.append(word)
+    return kept
+
+
+def write_slurm_script(args, argv, runs):
+    """A job-array script whose task I runs runs[I] through this tool with --task I."""
+    task = [sys.executable, str(pathlib.Path(__file__).resolve()), *without_slurm_options(argv)]
+    lines = ["#!/bin/bash",
+             "#SBATCH --job-name=gc-sweep",
+             f"#SBATCH --array=0-{len(runs) - 1}",
+             f"#SBATCH --ntasks={args.np}",
+             f"#SBATCH --output={args.out}/slurm-%A_%a.out",
+             *(f"#SBATCH --{option}" for option in args.sbatch),
+             f"# {len(runs)} settling runs, written by tools/sweep.py; task I -> run I:",
+             *(f"#   {i}: {run.folder.relative_to(args.out)}" for i, run in enumerate(runs)),
+             "set -euo pipefail",
+             f"mkdir -p {shlex.quote(str(args.out))}",
+             f"cd {shlex.quote(os.getcwd())}",
+             " ".join(map(shlex.quote, task)) + ' --task "$SLURM_ARRAY_TASK_ID"']
+    args.slurm.write_text("\n".join(lines) + "\n")
+    args.slurm.chmod(0o755)
 
 
 def number_or_text(word):
@@ -177,12 +223,22 @@ def read_results(path):
 
 
 def add_run_options(parser, every):
-    """--jobs, --np, --lmp, --every: how runs are run (shared by the tools that drive sweeps)."""
+    """--jobs, --np, --launcher, --lmp, --every: how runs are run (shared by the tools that
+    drive sweeps; run_options_argv passes them on)."""
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
                         help="runs at the same time")
     parser.add_argument("--np", type=int, default=1, help="MPI ranks per run")
+    parser.add_argument("--launcher", default="mpirun -np {np} --oversubscribe",
+                        help="how a run on more than one rank starts; {np} is the rank count "
+                        "(e.g. 'srun -n {np}')")
     parser.add_argument("--lmp", type=pathlib.Path, default=ROOT / "bin/lmp")
     parser.add_argument("--every", type=float, default=every, help="seconds between progress lines")
+
+
+def run_options_argv(args):
+    """The add_run_options values as tools/sweep.py arguments."""
+    return ["--jobs", str(args.jobs), "--np", str(args.np), "--launcher", args.launcher,
+            "--lmp", str(args.lmp), "--every", str(args.every)]
 
 
 def parse_args(argv):
@@ -206,7 +262,17 @@ def parse_args(argv):
                         "from the newest one")
     add_run_options(parser, every=30.0)
     parser.add_argument("--out", type=pathlib.Path, default=ROOT / "build/sweep")
+    parser.add_argument("--slurm", type=pathlib.Path, metavar="FILE",
+                        help="write a Slurm job-array script (one run per task) and stop")
+    parser.add_argument("--sbatch", action="append", default=[], metavar="KEY=VALUE",
+                        help="#SBATCH --KEY=VALUE line of the --slurm script; repeatable")
+    parser.add_argument("--task", type=int, metavar="I",
+                        help="run only run I of the sweep (what a job-array task does)")
     args = parser.parse_args(argv)
+    if args.sbatch and not args.slurm:
+        parser.error("--sbatch needs --slurm")
+    if any("=" not in option or option.startswith("-") for option in args.sbatch):
+        parser.error("--sbatch takes KEY=VALUE without leading dashes (e.g. time=04:00:00)")
     if args.restart_every < 0:
         parser.error("--restart-every must not be negative")
     if (args.jobs < 1 or args.np < 1 or args.n < 2 or args.hold < 0
@@ -214,6 +280,8 @@ def parse_args(argv):
         parser.error("--jobs, --np, --n, --hold and --dt must be positive")
     if any(tau <= 0 for tau in args.tau):
         parser.error("--tau values must be positive")
+    if "{np}" not in args.launcher:
+        parser.error("--launcher must contain {np}, the place of the rank count")
     if any(len(grid) < 2 for grid in args.grid):
         parser.error("--grid takes a variable name and at least one value")
     names = [grid[0] for grid in args.grid] + [name for name, _ in args.var]
@@ -226,15 +294,29 @@ def parse_args(argv):
 
 
 def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
     args = parse_args(argv)
     grid_names = [grid[0] for grid in args.grid]
     points = [dict(zip(grid_names, values))
               for values in itertools.product(*(grid[1:] for grid in args.grid))]
     runs = [Run(args, m, t, s, p) for p in points for m in args.models for t in args.tau
             for s in args.seeds]
-    todo = [run for run in runs if not run.done()]
-    print(f"sweep: {len(runs)} runs, {len(runs) - len(todo)} done already, in {args.out}",
-          flush=True)
+    if args.slurm:
+        write_slurm_script(args, argv, runs)
+        print(f"sweep: wrote {args.slurm}, a job array of {len(runs)} runs: sbatch {args.slurm}",
+              flush=True)
+        return 0
+    if args.task is not None:
+        if not 0 <= args.task < len(runs):
+            sys.stderr.write(f"sweep: --task {args.task} is not one of the runs 0-{len(runs) - 1}\n")
+            return 1
+        todo = [run for run in runs[args.task:args.task + 1] if not run.done()]
+        print(f"sweep: task {args.task} of {len(runs)}: {runs[args.task].folder} "
+              f"{'runs' if todo else 'is done already'}", flush=True)
+    else:
+        todo = [run for run in runs if not run.done()]
+        print(f"sweep: {len(runs)} runs, {len(runs) - len(todo)} done already, in {args.out}",
+              flush=True)
     # longest runs first, so that the last job to finish is a short one
     todo.sort(key=lambda run: -run.tau)
     active, failed, last_report = [], 0, time.time()

@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """Tests of the analysis tools on small synthetic outputs (run by ctest)."""
 
+import os
 import pathlib
 import stat
+import subprocess
 import sys
 import tempfile
 import textwrap
@@ -314,6 +316,48 @@ class SweepAndPlotsTest(unittest.TestCase):
             sweep.main(argv + ["--var", "gc_damp", "7"])
         with self.assertRaises(SystemExit):
             sweep.main(argv + ["--grid", "seed", "1", "2"])
+
+    def test_slurm_job_array(self):
+        out, script = self.path / "array", self.path / "m.sbatch"
+        argv = ["--models", "1", "4", "--tau", "100", "1000", "--seeds", "1", "--hold", "50",
+                "--n", "500", "--lmp", str(self.fake), "--out", str(out), "--every", "1000"]
+        self.assertEqual(sweep.main(argv + ["--slurm", str(script), "--sbatch", "time=01:00:00"]), 0)
+        self.assertFalse((self.path / "calls").exists(), "--slurm must not run anything")
+        text = script.read_text()
+        self.assertEqual(subprocess.run(["bash", "-n", str(script)]).returncode, 0)
+        for line in ("#SBATCH --array=0-3", "#SBATCH --ntasks=1", "#SBATCH --time=01:00:00",
+                     "#   1: model1_tau1000_seed1", "#   2: model4_tau100_seed1"):
+            self.assertIn(line + "\n", text)
+        self.assertNotIn("--slurm", text.splitlines()[-1])
+
+        def task(index):
+            env = dict(os.environ, SLURM_ARRAY_TASK_ID=str(index))
+            return subprocess.run(["bash", str(script)], env=env, capture_output=True,
+                                  text=True, cwd=self.path)
+
+        self.assertEqual(task(2).returncode, 0)
+        self.assertEqual(self.calls(), ["4 100 50 - log.settle"])
+        rows = sweep.read_results(out / "results.tsv")
+        self.assertEqual([(r["model"], r["tau_ramp"]) for r in rows], [(4, 100)])
+        self.assertIn("is done already", task(2).stdout)
+        self.assertEqual(len(self.calls()), 1, "a finished task ran again")
+        self.assertNotEqual(task(4).returncode, 0, "a task beyond the array must fail")
+        # the local sweep afterwards runs only what no task has run
+        self.assertEqual(sweep.main(argv + ["--jobs", "1"]), 0)
+        self.assertEqual(len(self.calls()), 4)
+        self.assertEqual(len(sweep.read_results(out / "results.tsv")), 4)
+        with self.assertRaises(SystemExit):
+            sweep.main(argv + ["--sbatch", "time=01:00:00"])
+        with self.assertRaises(SystemExit):
+            sweep.main(argv + ["--slurm", str(script), "--sbatch=--time=1"])
+
+    def test_sweep_launcher(self):
+        args = sweep.parse_args(["--np", "4", "--launcher", "srun -n {np} --exclusive",
+                                 "--lmp", str(self.fake), "--out", str(self.path)])
+        run = sweep.Run(args, 4, 100.0, 1, {})
+        self.assertEqual(run.command[:5], ["srun", "-n", "4", "--exclusive", str(self.fake)])
+        with self.assertRaises(SystemExit):
+            sweep.parse_args(["--launcher", "srun -n 4"])
 
     def test_sweep_continues_from_restart_files(self):
         argv = ["--models", "4", "--tau", "100", "--hold", "50", "--n", "500", "--jobs", "1",
