@@ -6,8 +6,10 @@
 
 #include "domain.h"
 #include "fix.h"
+#include "input.h"
 #include "modify.h"
 #include "update.h"
+#include "variable.h"
 
 #include <gtest/gtest.h>
 
@@ -159,6 +161,41 @@ TEST_P(PressureHold, MeasuredStressReachesTheTarget)
 
 INSTANTIATE_TEST_SUITE_P(Coupling, PressureHold, ::testing::Values("iso", "aniso", "tri"));
 
+TEST(PressureRamp, TargetVariableReportsTheTargetWhateverTheCoupling)
+{
+  for (const char *coupling : {"iso", "aniso"}) {
+    Lammps lmp;
+    lmp.commands(packing());
+    lmp.commands(FRICTIONAL);
+    lmp.commands(fmt::format("fix baro all nph/sphere/ramp {} 0.0 0.02 5.0 ptemp 1e-4 ramp 10.0 "
+                             "target ptarget\nfix damp all viscous 0.5",
+                             coupling));
+    for (int part = 1; part <= 3; part++) {
+      lmp.commands("run 700 post no");    // to t = 3.5, 7, 10.5: in the ramp and after it
+      const double reported = lmp->input->variable->compute_equal("v_ptarget");
+      EXPECT_DOUBLE_EQ(reported, target_of(lmp, "baro")) << coupling << " run " << part;
+      EXPECT_NEAR(reported, 0.02 * std::min(1.0, simulation_time(lmp) / 10.0), 1e-15);
+    }
+  }
+  // an internal variable defined by the input is used; one of another style is an error
+  Lammps lmp;
+  lmp.commands(packing());
+  lmp.commands(FRICTIONAL);
+  lmp.commands("variable mine internal -1\n"
+               "fix baro all nph/sphere/ramp iso 0.0 0.02 5.0 ptemp 1e-4 ramp 10.0 target mine\n"
+               "run 200 post no");
+  EXPECT_NEAR(lmp->input->variable->compute_equal("v_mine"), 0.002, 1e-15);
+  Lammps other;
+  other.commands(packing());
+  other.commands(FRICTIONAL);
+  const std::string message = other.error_of(
+      "variable other equal 1\nfix b all nph/sphere/ramp iso 0 1 5 ptemp 1e-4 ramp 10 target "
+      "other\nrun 0 post no");
+  EXPECT_NE(message.find("target variable other exists and is not internal-style"),
+            std::string::npos)
+      << message;
+}
+
 TEST(PressureRamp, AllRanksAgreeWithOneRank)
 {
   const std::string input = packing() + FRICTIONAL +
@@ -177,6 +214,8 @@ TEST(PressureRampBadInput, ErrorsNameTheProblem)
       {"fix b all nph/sphere/ramp iso 0 1 5 ptemp 1e-4 ramp 0", "must be > 0"},
       {"fix b all nph/sphere/ramp iso 0 1 5 ptemp 1e-4 ramp -3", "must be > 0"},
       {"fix b all nph/sphere/ramp iso 0 1 5 ptemp 1e-4 ramp 10 origin", "origin"},
+      {"fix b all nph/sphere/ramp iso 0 1 5 ptemp 1e-4 ramp 10 target", "target"},
+      {"fix b all nph/sphere/ramp iso 0 1 5 ptemp 1e-4 ramp 10 target 1-x", "variable name"},
       {"group one id 1\nfix b one nph/sphere/ramp iso 0 1 5 ptemp 1e-4 ramp 10", "group all"},
       {"fix b all nph/sphere/ramp iso 0 1 5 ptemp 1e-4 ramp 10 bogus 3", "bogus"},
       {"set group all omega 0 0 0\nfix b all nph/sphere/ramp iso 0 1 5 ramp 10\nrun 0 post no",

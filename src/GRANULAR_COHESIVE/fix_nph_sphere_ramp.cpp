@@ -11,7 +11,9 @@
 
 #include "comm.h"
 #include "error.h"
+#include "input.h"
 #include "update.h"
+#include "variable.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,6 +24,7 @@ using namespace LAMMPS_NS;
 
 /* ----------------------------------------------------------------------
    fix ID all nph/sphere/ramp <fix nph/sphere arguments> ramp TAU [origin T0]
+     [target NAME]
 ------------------------------------------------------------------------- */
 
 FixNPHSphereRamp::RampArgs::RampArgs(LAMMPS *lmp, int narg, char **arg) :
@@ -41,6 +44,14 @@ FixNPHSphereRamp::RampArgs::RampArgs(LAMMPS *lmp, int narg, char **arg) :
         utils::missing_cmd_args(FLERR, "fix nph/sphere/ramp origin", lmp->error);
       origin = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       iarg++;
+    } else if (iarg >= 3 && strcmp(arg[iarg], "target") == 0) {
+      if (iarg + 1 >= narg)
+        utils::missing_cmd_args(FLERR, "fix nph/sphere/ramp target", lmp->error);
+      target = arg[iarg + 1];
+      if (!utils::is_id(target))
+        lmp->error->all(FLERR, "Fix nph/sphere/ramp target must be a variable name, got {}",
+                        target);
+      iarg++;
     } else
       rest.push_back(arg[iarg]);
   }
@@ -53,7 +64,8 @@ FixNPHSphereRamp::FixNPHSphereRamp(LAMMPS *lmp, int narg, char **arg) :
 }
 
 FixNPHSphereRamp::FixNPHSphereRamp(LAMMPS *lmp, RampArgs &&ramp) :
-    FixNPHSphere(lmp, static_cast<int>(ramp.rest.size()), ramp.rest.data()), tau_ramp(ramp.tau_ramp)
+    FixNPHSphere(lmp, static_cast<int>(ramp.rest.size()), ramp.rest.data()),
+    tau_ramp(ramp.tau_ramp), target_name(ramp.target), target_var(-1)
 {
   if (igroup != 0) error->all(FLERR, "Fix nph/sphere/ramp must use group all");
 
@@ -66,6 +78,7 @@ FixNPHSphereRamp::FixNPHSphereRamp(LAMMPS *lmp, RampArgs &&ramp) :
   // one more vector element: the current hydrostatic target pressure
   base_size_vector = size_vector;
   size_vector++;
+  find_target_variable();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -73,9 +86,37 @@ FixNPHSphereRamp::FixNPHSphereRamp(LAMMPS *lmp, RampArgs &&ramp) :
 void FixNPHSphereRamp::init()
 {
   FixNPHSphere::init();
+  // looked up every run: variables may be deleted and defined again between runs
+  find_target_variable();
   if (comm->me == 0)
-    utils::logmesg(lmp, "Fix {} (nph/sphere/ramp): target pressure is f_{}[{}]\n", id, id,
-                   base_size_vector + 1);
+    utils::logmesg(lmp, "Fix {} (nph/sphere/ramp): target pressure is f_{}[{}]{}\n", id, id,
+                   base_size_vector + 1, target_name.empty() ? "" : " and v_" + target_name);
+}
+
+/* ----------------------------------------------------------------------
+   the internal variable of keyword target, created when it does not exist
+   (already by the constructor, so that a thermo_style after it finds it)
+------------------------------------------------------------------------- */
+
+void FixNPHSphereRamp::find_target_variable()
+{
+  if (target_name.empty()) return;
+  auto *variable = input->variable;
+  target_var = variable->find(target_name.c_str());
+  if (target_var < 0)
+    target_var = variable->internal_create(const_cast<char *>(target_name.c_str()), 0.0);
+  if (!variable->internalstyle(target_var))
+    error->all(FLERR, "Fix nph/sphere/ramp target variable {} exists and is not internal-style",
+               target_name);
+}
+
+/* ----------------------------------------------------------------------
+   the target pressure of this step (fix nh's p_hydro) into the variable
+------------------------------------------------------------------------- */
+
+void FixNPHSphereRamp::report_target()
+{
+  if (target_var >= 0) input->variable->internal_set(target_var, p_hydro);
 }
 
 /* ----------------------------------------------------------------------
@@ -103,12 +144,14 @@ void FixNPHSphereRamp::setup(int vflag)
 {
   set_ramp_target();
   FixNPHSphere::setup(vflag);
+  report_target();
 }
 
 void FixNPHSphereRamp::initial_integrate(int vflag)
 {
   set_ramp_target();
   FixNPHSphere::initial_integrate(vflag);
+  report_target();
 }
 
 /* ----------------------------------------------------------------------

@@ -33,7 +33,8 @@ class FixNPHSphereRamp : public FixNPHSphere {
     RampArgs(class LAMMPS *, int, char **);
     std::vector<char *> rest;
     double tau_ramp;
-    double origin;    // simulation time the ramp starts, NaN: when the fix is defined
+    double origin;         // simulation time the ramp starts, NaN: when the fix is defined
+    std::string target;    // internal variable that reports the target pressure, or empty
   };
   FixNPHSphereRamp(class LAMMPS *, RampArgs &&);
 
@@ -41,6 +42,11 @@ class FixNPHSphereRamp : public FixNPHSphere {
   double ramp_origin;                    // simulation time at which the ramp starts
   double ramp_start[6], ramp_stop[6];    // P_start, P_stop of each component
   int base_size_vector;                  // length of the fix nph/sphere vector
+  std::string target_name;               // internal variable set to the target, or empty
+  int target_var;                        // its index in Variable
+
+  void find_target_variable();
+  void report_target();
 
   double current_time() const;
   void set_ramp_target();
