@@ -25,6 +25,17 @@
 
 namespace GcTest {
 
+// the communicator of this rank alone (the serial STUBS library of LAMMPS
+// has MPI_COMM_WORLD only, which is then that communicator)
+inline MPI_Comm one_rank()
+{
+#ifdef MPI_STUBS
+  return MPI_COMM_WORLD;
+#else
+  return MPI_COMM_SELF;
+#endif
+}
+
 // a LAMMPS instance that is deleted with the object
 class Lammps {
  public:

@@ -132,7 +132,7 @@ TEST(StructureFactor, SameOnEveryRankCount)
 {
   std::vector<double> serial;
   {
-    Lammps one(MPI_COMM_SELF);
+    Lammps one(GcTest::one_rank());
     one.commands(box(10) +
                  "create_atoms 1 random 2000 7 NULL\n"
                  "compute sq all structure/factor grid 32\nrun 0 post no");

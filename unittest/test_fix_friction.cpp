@@ -61,7 +61,7 @@ struct Snapshot {
 
 Snapshot run_closed(const std::string &model)
 {
-  Lammps lmp(MPI_COMM_SELF);
+  Lammps lmp(GcTest::one_rank());
   lmp.commands(closed_packing());
   lmp.commands(model);
   lmp.commands("fix 1 all nve/sphere\nrun 0 post no");
@@ -300,7 +300,7 @@ TEST(FrictionOutput, CountsTheTouchingContacts)
 TEST(FrictionParallel, AllRanksAgreeWithOneRank)
 {
   const std::string input = packing() + FULL_MODEL + "run 1000 post no";
-  const auto serial = GcTest::run_state(MPI_COMM_SELF, input);
+  const auto serial = GcTest::run_state(GcTest::one_rank(), input);
   const auto all = GcTest::run_state(MPI_COMM_WORLD, input);
   EXPECT_LE(max_relative_difference(serial.x, all.x), 1e-12);
   EXPECT_LE(max_relative_difference(serial.torque, all.torque), 1e-9);

@@ -201,7 +201,7 @@ TEST(PressureRamp, AllRanksAgreeWithOneRank)
   const std::string input = packing() + FRICTIONAL +
       "fix baro all nph/sphere/ramp iso 0.0 0.02 5.0 ptemp 1e-4 ramp 10.0\n"
       "fix damp all viscous 0.5\nrun 1500 post no";
-  const auto serial = GcTest::run_state(MPI_COMM_SELF, input);
+  const auto serial = GcTest::run_state(GcTest::one_rank(), input);
   const auto all = GcTest::run_state(MPI_COMM_WORLD, input);
   EXPECT_LE(max_relative_difference(serial.x, all.x), 1e-11);
 }

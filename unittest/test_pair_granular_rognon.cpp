@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 using GcTest::Lammps;
@@ -176,6 +177,60 @@ TEST(SingleContact, TangentialSpringGrowsThenSaturatesAtTheCoulombLimit)
       if (trial > flimit) saturated = true;
     }
     EXPECT_TRUE(saturated) << mode;
+  }
+}
+
+// single() (compute pair/local) against the forces and torques of the loop,
+// for a contact with sliding, rolling and twisting springs
+TEST(SingleContact, SingleReportsTheLoopsForcesWithEveryFrictionTerm)
+{
+  for (const char *twisting : {"marshall", "sds 0.02 0.01 0.1"}) {
+    Lammps lmp(GcTest::one_rank());
+    const double rad1 = 0.5, delta = 0.01;
+    lmp.commands(two_grains(1.0, 1.4, 1.2 - delta));
+    lmp.commands(fmt::format("pair_style granular/rognon\n"
+                             "pair_coeff * * kn 1000 damp 50 cohesion 0.05 0.01 "
+                             "tangential 285.7 0.5 0.5\n"
+                             "fix roll all friction/rolling 100 0.5 0.5\n"
+                             "fix twist all friction/twisting {}\n"
+                             "velocity all set 0.0 0.0 0.0\n"
+                             "set atom 2 vx -0.01 vy -0.2 vz 0.05\n"
+                             "set atom 1 omega 0.3 -0.2 0.5\n"
+                             "set atom 2 omega -0.1 0.4 0.2\n"
+                             "compute pl all pair/local force p1 p2 p3 p4 p5 p6 p7 p8 p9 p10\n"
+                             "compute ids all property/local patom1 patom2\n"
+                             "run 20 post no\nrun 0 post no",
+                             twisting));
+    auto *row = static_cast<double **>(
+        lammps_extract_compute(lmp.get(), "pl", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY));
+    auto *ids = static_cast<double **>(
+        lammps_extract_compute(lmp.get(), "ids", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY));
+    ASSERT_NE(row, nullptr);
+    ASSERT_NE(ids, nullptr);
+    const double *p = row[0];
+    // n from atom 2 to atom 1 is -x; the sliding force of row I, seen by atom 1
+    const double n[3] = {-1.0, 0.0, 0.0};
+    const double sign = (ids[0][0] == 1.0) ? 1.0 : -1.0;
+    const double fs[3] = {sign * p[1], sign * p[2], sign * p[3]}, fr[3] = {p[7], p[8], p[9]};
+    const double moment = p[10];
+    EXPECT_GT(std::fabs(fs[1]), 1e-4);
+    EXPECT_GT(std::fabs(fr[2]), 1e-6);
+    EXPECT_GT(std::fabs(moment), 1e-7);
+    EXPECT_NEAR(p[4], std::sqrt(fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]), 1e-15);
+    EXPECT_NEAR(p[5], delta, 1e-12);
+    EXPECT_NEAR(p[6], std::fabs(p[0]), 1e-15);    // F_n0 = |F_n| (fncrit net)
+
+    auto f = lmp.gather("f");
+    auto t = lmp.gather("torque");
+    const double reff = 0.5 * 0.7 / 1.2, arm1 = rad1 - 0.5 * delta;
+    double nxfs[3], nxfr[3];
+    LAMMPS_NS::GranularCohesive::cross3(n, fs, nxfs);
+    LAMMPS_NS::GranularCohesive::cross3(n, fr, nxfr);
+    for (int d = 0; d < 3; d++) {
+      EXPECT_NEAR(f[d], p[0] * n[d] + fs[d], 1e-13) << twisting << " force " << d;
+      EXPECT_NEAR(t[d], -arm1 * nxfs[d] + reff * nxfr[d] + moment * n[d], 1e-13)
+          << twisting << " torque " << d;
+    }
   }
 }
 
@@ -380,7 +435,7 @@ static const char FULL_MODEL[] = "pair_style granular/rognon\n"
 TEST(Parallel, AllRanksAgreeWithOneRank)
 {
   const std::string input = packing() + FULL_MODEL + "run 1000 post no";
-  const auto serial = GcTest::run_state(MPI_COMM_SELF, input);
+  const auto serial = GcTest::run_state(GcTest::one_rank(), input);
   const auto all = GcTest::run_state(MPI_COMM_WORLD, input);
   EXPECT_LE(max_relative_difference(serial.x, all.x), 1e-12);
   EXPECT_LE(max_relative_difference(serial.f, all.f), 1e-9);
@@ -406,6 +461,44 @@ TEST(Restart, ContinuationMatchesTheUninterruptedRun)
 /* ----------------------------------------------------------------------
    bad input gets an error that names the offending word
 ------------------------------------------------------------------------- */
+
+// the pair's restart block starts with -version, values and flags per set:
+// a file whose layout this version does not know is an error, not garbage
+TEST(Restart, UnknownCoefficientLayoutIsAnError)
+{
+  const std::string file = fmt::format("rognon_layout_np{}.restart", GcTest::comm_size());
+  const std::string patched = "patched_" + file;
+  {
+    Lammps lmp;
+    lmp.commands(packing() +
+                 "pair_style granular/rognon\npair_coeff * * kn 1000 damp 5\n"
+                 "write_restart " +
+                 file);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (GcTest::comm_rank() == 0) {
+    std::ifstream in(file, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const int header[3] = {-2, 7, 2};
+    const std::string pattern(reinterpret_cast<const char *>(header), sizeof(header));
+    const auto where = bytes.find(pattern);
+    ASSERT_NE(where, std::string::npos) << "no pair restart header in " << file;
+    const int values = 8;
+    bytes.replace(where + sizeof(int), sizeof(int),
+                  std::string(reinterpret_cast<const char *>(&values), sizeof(int)));
+    std::ofstream(patched, std::ios::binary) << bytes;
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  Lammps lmp(GcTest::one_rank());
+  const std::string message = lmp.error_of("read_restart " + patched);
+  EXPECT_NE(message.find("coefficient layout version 2 with 8 values"), std::string::npos)
+      << message;
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (GcTest::comm_rank() == 0) {
+    std::remove(file.c_str());
+    std::remove(patched.c_str());
+  }
+}
 
 TEST(BadInput, ErrorsNameTheOffendingKeyword)
 {
@@ -509,7 +602,7 @@ TEST(HardCases, CohesionTooStrongForTheStiffnessIsAnError)
 TEST(HardCases, CoincidentCentresAreAnErrorNamingTheAtoms)
 {
   // error->one() ends a run on one rank: use a single-rank instance
-  Lammps lmp(MPI_COMM_SELF);
+  Lammps lmp(GcTest::one_rank());
   lmp.commands(two_grains(1.0, 1.0, 0.0));
   lmp.commands("pair_style granular/rognon\npair_coeff * * kn 1000 damp 200");
   const std::string message = lmp.error_of("run 0 post no");

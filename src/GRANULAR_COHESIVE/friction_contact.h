@@ -21,15 +21,16 @@ class FixFrictionContact : public Fix {
   void init() override;
   double compute_vector(int) override;
 
-  // tallied by the pair style for the contacts of this rank in each force call
-  void reset_tally()
+  // the pair style's count for the contacts of this rank in each force call
+  void set_tally(double ncontact, double nlimit)
   {
-    ncontact_local = 0.0;
-    nlimit_local = 0.0;
+    ncontact_local = ncontact;
+    nlimit_local = nlimit;
   }
-  double ncontact_local, nlimit_local;
 
  protected:
+  double ncontact_local, nlimit_local;
+
   // the value at ARG for parameter NAME: a finite number >= 0
   double parse_nonnegative(const char *arg, const char *name);
 };

@@ -3,7 +3,7 @@
 
    pair_style granular/rognon: Hertzian contacts with Rognon-type finite-range
    cohesion, viscoelastic (Brilliantov) damping and linear-history sliding
-   friction.  The physics is in contact_kernels.h; this file owns the LAMMPS
+   friction.  The physics is in contact_law.h; this file owns the LAMMPS
    side: coefficients, neighbor lists, contact history and restarts.
 ------------------------------------------------------------------------- */
 
@@ -12,7 +12,7 @@
 #include "atom.h"
 #include "citeme.h"
 #include "comm.h"
-#include "contact_kernels.h"
+#include "contact_law.h"
 #include "error.h"
 #include "fix.h"
 #include "fix_dummy.h"
@@ -82,7 +82,7 @@ PairGranularRognon::PairGranularRognon(LAMMPS *lmp) :
   centroidstressflag = CENTROID_NOTAVAIL;
   finitecutflag = 1;
 
-  single_extra = 6;
+  single_extra = 10;
   svector = new double[single_extra];
   neighprev = 0;
 
@@ -94,7 +94,8 @@ PairGranularRognon::PairGranularRognon(LAMMPS *lmp) :
   restart_history_terms = -1;
   use_history = 0;
   size_history = 0;
-  offset_rolling = offset_twisting = 0;
+  layout = HistoryLayout{0, 0};
+  resistance = ResistanceParam{};
   beyond_contact = 0;
   nondefault_history_transfer = 0;
 
@@ -366,6 +367,18 @@ void PairGranularRognon::setup_history()
     error->all(FLERR,
                "Fix friction/twisting marshall takes its coefficients from the tangential terms "
                "of pair granular/rognon: give tangential coefficients or use twisting sds");
+  resistance = ResistanceParam{};
+  if (fix_rolling) {
+    resistance.k_roll = fix_rolling->k_roll;
+    resistance.gamma_roll = fix_rolling->gamma_roll;
+    resistance.mu_roll = fix_rolling->mu_roll;
+  }
+  if (fix_twisting) {
+    resistance.twist_marshall = fix_twisting->marshall;
+    resistance.k_twist = fix_twisting->k_twist;
+    resistance.gamma_twist = fix_twisting->gamma_twist;
+    resistance.mu_twist = fix_twisting->mu_twist;
+  }
 
   int terms = 0;
   if (any_tangential) terms |= HISTORY_SLIDING;
@@ -389,9 +402,9 @@ void PairGranularRognon::setup_history()
                describe(history_terms), describe(terms));
 
   history_terms = terms;
-  offset_rolling = (terms & HISTORY_SLIDING) ? 3 : 0;
-  offset_twisting = offset_rolling + ((terms & HISTORY_ROLLING) ? 3 : 0);
-  size_history = offset_twisting + ((terms & HISTORY_TWISTING) ? 1 : 0);
+  layout.rolling = (terms & HISTORY_SLIDING) ? 3 : 0;
+  layout.twisting = layout.rolling + ((terms & HISTORY_ROLLING) ? 3 : 0);
+  size_history = layout.twisting + ((terms & HISTORY_TWISTING) ? 1 : 0);
   use_history = (size_history > 0) ? 1 : 0;
 
   // rolling and twisting springs are the same seen from either grain
@@ -413,8 +426,8 @@ void PairGranularRognon::setup_history()
 
 void PairGranularRognon::transfer_history(double *source, double *target, int, int)
 {
-  for (int k = 0; k < offset_rolling; k++) target[k] = -source[k];
-  for (int k = offset_rolling; k < size_history; k++) target[k] = source[k];
+  for (int k = 0; k < layout.rolling; k++) target[k] = -source[k];
+  for (int k = layout.rolling; k < size_history; k++) target[k] = source[k];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -536,13 +549,10 @@ void PairGranularRognon::compute(int eflag, int vflag)
                    atom->radius[i], atom->tag[i], maxrad[atom->type[i]], atom->type[i]);
   }
 
-  if (fix_rolling) fix_rolling->reset_tally();
-  if (fix_twisting) fix_twisting->reset_tally();
-
-  static constexpr auto kernels = make_kernels(std::make_index_sequence<32>());
+  static constexpr auto loops = make_contact_loops(std::make_index_sequence<32>());
   const int index = (any_cohesion << 4) | (any_tangential << 3) | ((fix_rolling ? 1 : 0) << 2) |
       ((fix_twisting ? 1 : 0) << 1) | (evflag ? 1 : 0);
-  (this->*kernels[index])();
+  (this->*loops[index])();
 }
 
 /* ----------------------------------------------------------------------
@@ -596,15 +606,10 @@ GC_INLINE void PairGranularRognon::touching_contact(int i, int j, const Param &p
   c.n[2] = delz * rinv;
   c.delta = radi + radj - r;
   c.reff = radi * radj / (radi + radj);
-  c.a = sqrt(c.reff * c.delta);
   c.meff = effective_mass(i, j);
   const double *vi = atom->v[i], *vj = atom->v[j];
   for (int d = 0; d < 3; d++) c.vr[d] = vi[d] - vj[d];
-  c.vnn = dot3(c.vr, c.n);
-  c.eta_n = p.eta_n0 * c.meff * c.a;
-  const double fne = COHESION ? rognon_contact_force(p.kn, c.a, c.delta, p.fc)
-                              : p.kn * c.a * c.delta;
-  c.fntot = fne - c.eta_n * c.vnn;
+  normal_force<COHESION>(p, c);
 }
 
 /* ----------------------------------------------------------------------
@@ -634,11 +639,6 @@ void PairGranularRognon::eval()
   int **firsttouch = HISTORY ? fix_history->firstflag : nullptr;
   double **firsthistory = HISTORY ? fix_history->firstvalue : nullptr;
 
-  // rolling and twisting parameters are global
-  const double k_roll = ROLLING ? fix_rolling->k_roll : 0.0;
-  const double gamma_roll = ROLLING ? fix_rolling->gamma_roll : 0.0;
-  const double mu_roll = ROLLING ? fix_rolling->mu_roll : 0.0;
-  const bool twist_marshall = TWISTING ? fix_twisting->marshall : false;
   double nroll = 0.0, nroll_limit = 0.0, ntwist = 0.0, ntwist_limit = 0.0;
 
   double evdwl = 0.0;
@@ -692,111 +692,60 @@ void PairGranularRognon::eval()
 
       Contact c;
       touching_contact<COHESION>(i, j, p, delx, dely, delz, rsq, radi, radj, c);
-      const double *n = c.n, *vr = c.vr;
-      const double delta = c.delta, reff = c.reff, a = c.a, vnn = c.vnn, eta_n = c.eta_n;
-      const double fntot = c.fntot;
-
-      double fx = fntot * n[0], fy = fntot * n[1], fz = fntot * n[2];
-
+      double *history = nullptr;
       if (HISTORY) {
         touch[jj] = 1;
-        double *history = &allhistory[size_history * jj];
-        const double fn0 = fabs(fntot + p.fn0_shift);
-        // torques: same on both grains (sliding), opposite (rolling, twisting)
-        double ti[3] = {0.0, 0.0, 0.0}, tj[3] = {0.0, 0.0, 0.0};
-
-        if (SLIDING && p.tangential) {
-          double vtr[3], fs[3], nxf[3];
-          contact_sliding_velocity(vr, vnn, n, radi, omega[i], radj, omega[j], vtr);
-          spring_dashpot_slider(history, n, vtr, p.kt, p.x_gt * eta_n, p.mu_s * fn0, dt,
-                                history_update, fs);
-          fx += fs[0];
-          fy += fs[1];
-          fz += fs[2];
-          // torque arm: distance from each centre to the contact plane
-          cross3(n, fs, nxf);
-          const double armi = radi - 0.5 * delta, armj = radj - 0.5 * delta;
-          for (int d = 0; d < 3; d++) {
-            ti[d] -= armi * nxf[d];
-            tj[d] -= armj * nxf[d];
-          }
-        }
-
-        const double wrel[3] = {omega[i][0] - omega[j][0], omega[i][1] - omega[j][1],
-                                omega[i][2] - omega[j][2]};
-        const double weight = (newton_pair || (j < nlocal)) ? 1.0 : 0.5;
-
+        history = &allhistory[size_history * jj];
+      }
+      ContactForces out;
+      contact_forces<SLIDING, ROLLING, TWISTING>(p, resistance, c, radi, radj, omega[i], omega[j],
+                                                 history, layout, dt, history_update, out);
+      const double fx = out.force[0], fy = out.force[1], fz = out.force[2];
+      const bool to_j = newton_pair || (j < nlocal);
+      if (HISTORY) {
+        for (int d = 0; d < 3; d++) torque[i][d] += out.torque_i[d];
+        if (to_j)
+          for (int d = 0; d < 3; d++) torque[j][d] += out.torque_j[d];
+        // a contact with a ghost is seen by both owners: each counts half
+        const double weight = to_j ? 1.0 : 0.5;
         if (ROLLING) {
-          double vroll[3], fr[3], nxf[3];
-          cross3(wrel, n, vroll);
-          for (int d = 0; d < 3; d++) vroll[d] *= reff;
-          const bool limit =
-              spring_dashpot_slider(history + offset_rolling, n, vroll, k_roll, gamma_roll,
-                                    mu_roll * fn0, dt, history_update, fr);
-          cross3(n, fr, nxf);
-          for (int d = 0; d < 3; d++) {
-            ti[d] += reff * nxf[d];
-            tj[d] -= reff * nxf[d];
-          }
           nroll += weight;
-          if (limit) nroll_limit += weight;
+          if (out.rolling_limit) nroll_limit += weight;
         }
-
         if (TWISTING) {
-          double k_tw, g_tw, m_crit;
-          if (twist_marshall) {
-            k_tw = 0.5 * p.kt * a * a;
-            g_tw = 0.5 * p.x_gt * eta_n * a * a;
-            m_crit = (2.0 / 3.0) * a * p.mu_s * fn0;
-          } else {
-            k_tw = fix_twisting->k_twist;
-            g_tw = fix_twisting->gamma_twist;
-            m_crit = fix_twisting->mu_twist * fn0;
-          }
-          double moment;
-          const bool limit =
-              angular_spring_dashpot_slider(history[offset_twisting], dot3(wrel, n), k_tw, g_tw,
-                                            m_crit, dt, history_update, moment);
-          for (int d = 0; d < 3; d++) {
-            ti[d] += moment * n[d];
-            tj[d] -= moment * n[d];
-          }
           ntwist += weight;
-          if (limit) ntwist_limit += weight;
+          if (out.twisting_limit) ntwist_limit += weight;
         }
-
-        for (int d = 0; d < 3; d++) torque[i][d] += ti[d];
-        if (newton_pair || (j < nlocal))
-          for (int d = 0; d < 3; d++) torque[j][d] += tj[d];
       }
 
-      add_pair_force(f, i, j, fx, fy, fz, newton_pair || (j < nlocal));
+      add_pair_force(f, i, j, fx, fy, fz, to_j);
 
       if (EVFLAG) {
         if (eflag_either)
-          evdwl = COHESION ? rognon_contact_energy(p.kn, a, delta, p.fc, p.range)
-                           : 0.4 * p.kn * a * delta * delta;
+          evdwl = COHESION ? rognon_contact_energy(p.kn, c.a, c.delta, p.fc, p.range)
+                           : 0.4 * p.kn * c.a * c.delta * c.delta;
         ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
       }
     }
   }
 
-  if (ROLLING) {
-    fix_rolling->ncontact_local = nroll;
-    fix_rolling->nlimit_local = nroll_limit;
-  }
-  if (TWISTING) {
-    fix_twisting->ncontact_local = ntwist;
-    fix_twisting->nlimit_local = ntwist_limit;
-  }
+  if (ROLLING) fix_rolling->set_tally(nroll, nroll_limit);
+  if (TWISTING) fix_twisting->set_tally(ntwist, ntwist_limit);
 }
 
 /* ----------------------------------------------------------------------
-   restart: global settings, then the coefficients of every set I <= J
+   restart: a header (minus the layout version, values and flags per
+   coefficient set), the global settings, then the coefficients of every set
+   I <= J.  Files of version 1 had no header and start with fncrit_mode >= 0.
 ------------------------------------------------------------------------- */
+
+static constexpr int RESTART_VERSION = 2;
+static constexpr int RESTART_VALUES = 7, RESTART_FLAGS = 2;
 
 void PairGranularRognon::write_restart_settings(FILE *fp)
 {
+  const int header[3] = {-RESTART_VERSION, RESTART_VALUES, RESTART_FLAGS};
+  fwrite(header, sizeof(int), 3, fp);
   fwrite(&fncrit_mode, sizeof(int), 1, fp);
   fwrite(&history_terms, sizeof(int), 1, fp);
 }
@@ -804,7 +753,20 @@ void PairGranularRognon::write_restart_settings(FILE *fp)
 void PairGranularRognon::read_restart_settings(FILE *fp)
 {
   if (comm->me == 0) {
-    utils::sfread(FLERR, &fncrit_mode, sizeof(int), 1, fp, nullptr, error);
+    int first;
+    utils::sfread(FLERR, &first, sizeof(int), 1, fp, nullptr, error);
+    if (first < 0) {
+      int counts[2];
+      utils::sfread(FLERR, counts, sizeof(int), 2, fp, nullptr, error);
+      if ((-first > RESTART_VERSION) || (counts[0] != RESTART_VALUES) ||
+          (counts[1] != RESTART_FLAGS))
+        error->one(FLERR,
+                   "Pair granular/rognon: the restart file has coefficient layout version {} with "
+                   "{} values and {} flags per set; this version reads layout {} ({} and {})",
+                   -first, counts[0], counts[1], RESTART_VERSION, RESTART_VALUES, RESTART_FLAGS);
+      utils::sfread(FLERR, &fncrit_mode, sizeof(int), 1, fp, nullptr, error);
+    } else
+      fncrit_mode = first;
     utils::sfread(FLERR, &restart_history_terms, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&fncrit_mode, 1, MPI_INT, 0, world);
@@ -821,10 +783,10 @@ void PairGranularRognon::write_restart(FILE *fp)
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (setflag[i][j]) {
         const Param &p = param[i][j];
-        const double values[7] = {p.kn, p.eta_n0, p.fc, p.range, p.kt, p.x_gt, p.mu_s};
-        const int flags[2] = {p.cohesion, p.tangential};
-        fwrite(values, sizeof(double), 7, fp);
-        fwrite(flags, sizeof(int), 2, fp);
+        const double values[RESTART_VALUES] = {p.kn, p.eta_n0, p.fc, p.range, p.kt, p.x_gt, p.mu_s};
+        const int flags[RESTART_FLAGS] = {p.cohesion, p.tangential};
+        fwrite(values, sizeof(double), RESTART_VALUES, fp);
+        fwrite(flags, sizeof(int), RESTART_FLAGS, fp);
       }
     }
   }
@@ -841,14 +803,14 @@ void PairGranularRognon::read_restart(FILE *fp)
       if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
       if (!setflag[i][j]) continue;
-      double values[7];
-      int flags[2];
+      double values[RESTART_VALUES];
+      int flags[RESTART_FLAGS];
       if (me == 0) {
-        utils::sfread(FLERR, values, sizeof(double), 7, fp, nullptr, error);
-        utils::sfread(FLERR, flags, sizeof(int), 2, fp, nullptr, error);
+        utils::sfread(FLERR, values, sizeof(double), RESTART_VALUES, fp, nullptr, error);
+        utils::sfread(FLERR, flags, sizeof(int), RESTART_FLAGS, fp, nullptr, error);
       }
-      MPI_Bcast(values, 7, MPI_DOUBLE, 0, world);
-      MPI_Bcast(flags, 2, MPI_INT, 0, world);
+      MPI_Bcast(values, RESTART_VALUES, MPI_DOUBLE, 0, world);
+      MPI_Bcast(flags, RESTART_FLAGS, MPI_INT, 0, world);
       Param &p = param[i][j];
       p = Param{};
       p.kn = values[0];
@@ -914,9 +876,21 @@ int PairGranularRognon::find_neighbor_index(int i, int j)
 }
 
 /* ----------------------------------------------------------------------
-   force and energy of one pair, reading but never changing the history
-   svector: 0-2 sliding force on I, 3 its magnitude, 4 overlap, 5 F_n0
+   force and energy of one pair, reading but never changing the history:
+   the contact law of the loop with every friction term the scene has
+   svector: 0-2 sliding force on I, 3 its magnitude, 4 overlap, 5 F_n0,
+   6-8 rolling resistance force on I, 9 twisting moment on I about n
 ------------------------------------------------------------------------- */
+
+template <int SLIDING, int ROLLING, int TWISTING>
+static void single_contact_forces(const PairGranularRognon::Param &p, const ResistanceParam &r,
+                                  const Contact &c, double radi, double radj, const double *wi,
+                                  const double *wj, double *history, const HistoryLayout &layout,
+                                  double dt, ContactForces &out)
+{
+  contact_forces<SLIDING, ROLLING, TWISTING>(p, r, c, radi, radj, wi, wj, history, layout, dt,
+                                             false, out);
+}
 
 double PairGranularRognon::single(int i, int j, int itype, int jtype, double rsq,
                                   double /*factor_coul*/, double factor_lj, double &fforce)
@@ -942,29 +916,36 @@ double PairGranularRognon::single(int i, int j, int itype, int jtype, double rsq
   Contact c;
   touching_contact<1>(i, j, p, x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2], rsq, radi,
                       radj, c);
-  const double *n = c.n, *vr = c.vr;
-  const double a = c.a, vnn = c.vnn, eta_n = c.eta_n, fntot = c.fntot;
-  const double fn0 = fabs(fntot + p.fn0_shift);
-  fforce = fntot / r;
-  svector[5] = fn0;
+  fforce = c.fntot / r;
+  svector[5] = fabs(c.fntot + p.fn0_shift);
 
-  if ((history_terms & HISTORY_SLIDING) && p.tangential) {
-    const int jj = find_neighbor_index(i, j);
-    double spring[3] = {0.0, 0.0, 0.0};
-    if ((jj >= 0) && fix_history->firstvalue) {
-      const double *history = &fix_history->firstvalue[i][size_history * jj];
-      spring[0] = history[0];
-      spring[1] = history[1];
-      spring[2] = history[2];
-    }
-    double vtr[3];
-    contact_sliding_velocity(vr, vnn, n, radi, omega[i], radj, omega[j], vtr);
-    // a local copy of the spring and update = false: the history stays as it is
-    spring_dashpot_slider(spring, n, vtr, p.kt, p.x_gt * eta_n, p.mu_s * fn0, dt, false, svector);
-    svector[3] = sqrt(dot3(svector, svector));
+  // a copy of the contact record (zero if the pair is not listed as touching)
+  double history[7] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  const int jj = use_history ? find_neighbor_index(i, j) : -1;
+  if ((jj >= 0) && fix_history->firstvalue)
+    for (int k = 0; k < size_history; k++)
+      history[k] = fix_history->firstvalue[i][size_history * jj + k];
+
+  using Evaluate = void (*)(const Param &, const ResistanceParam &, const Contact &, double, double,
+                            const double *, const double *, double *, const HistoryLayout &, double,
+                            ContactForces &);
+  static constexpr Evaluate evaluate[8] = {
+      single_contact_forces<0, 0, 0>, single_contact_forces<0, 0, 1>,
+      single_contact_forces<0, 1, 0>, single_contact_forces<0, 1, 1>,
+      single_contact_forces<1, 0, 0>, single_contact_forces<1, 0, 1>,
+      single_contact_forces<1, 1, 0>, single_contact_forces<1, 1, 1>};
+  const int terms = ((history_terms & HISTORY_SLIDING) ? 4 : 0) |
+      ((history_terms & HISTORY_ROLLING) ? 2 : 0) | ((history_terms & HISTORY_TWISTING) ? 1 : 0);
+  ContactForces out;
+  evaluate[terms](p, resistance, c, radi, radj, omega[i], omega[j], history, layout, dt, out);
+  for (int d = 0; d < 3; d++) {
+    svector[d] = out.sliding[d];
+    svector[6 + d] = out.rolling[d];
   }
+  svector[3] = sqrt(dot3(out.sliding, out.sliding));
+  svector[9] = out.twisting;
 
-  return rognon_contact_energy(p.kn, a, delta, p.fc, p.range);
+  return rognon_contact_energy(p.kn, c.a, delta, p.fc, p.range);
 }
 
 /* ---------------------------------------------------------------------- */

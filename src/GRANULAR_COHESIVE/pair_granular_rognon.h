@@ -11,6 +11,7 @@ PairStyle(granular/rognon,PairGranularRognon);
 #ifndef LMP_PAIR_GRANULAR_ROGNON_H
 #define LMP_PAIR_GRANULAR_ROGNON_H
 
+#include "contact_law.h"
 #include "pair.h"
 
 #include <array>
@@ -39,22 +40,7 @@ class PairGranularRognon : public Pair {
   double memory_usage() override;
   void transfer_history(double *, double *, int, int) override;
 
-  // contact law of one type pair
-  struct Param {
-    double kn;           // Hertz stiffness: F = kn sqrt(R_eff) delta^(3/2)
-    double eta_n0;       // viscoelastic damping: eta_n = eta_n0 m_eff a
-    double fc;           // cohesive force at contact
-    double range;        // cohesion range D beyond contact
-    double kt;           // sliding spring stiffness
-    double x_gt;         // tangential damping eta_t = x_gt eta_n
-    double mu_s;         // sliding friction coefficient
-    double fn0_shift;    // added to the net normal force for the Coulomb limit
-    int cohesion;        // 1 if "cohesion" was given
-    int tangential;      // 1 if "tangential" was given
-
-    bool attracts() const { return cohesion && (fc > 0.0); }
-    bool attracts_across_gap() const { return attracts() && (range > 0.0); }
-  };
+  using Param = GranularCohesive::ContactParam;
 
  protected:
   enum { FNCRIT_SHIFTED, FNCRIT_NET };
@@ -68,6 +54,7 @@ class PairGranularRognon : public Pair {
   // friction terms held by fixes, evaluated here
   class FixFrictionRolling *fix_rolling;
   class FixFrictionTwisting *fix_twisting;
+  GranularCohesive::ResistanceParam resistance;    // their coefficients
 
   // contact history: one record per contact, the springs of the terms
   // present, in the order sliding (3 values), rolling (3), twisting (1)
@@ -75,8 +62,8 @@ class PairGranularRognon : public Pair {
   int history_terms;            // HISTORY_* bits of the current record
   int restart_history_terms;    // record layout found in a restart file, -1 if none
   int use_history;
-  int size_history;    // values per contact record
-  int offset_rolling, offset_twisting;
+  int size_history;                          // values per contact record
+  GranularCohesive::HistoryLayout layout;    // where rolling and twisting springs sit
   class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;
 
@@ -93,20 +80,19 @@ class PairGranularRognon : public Pair {
   template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG> void eval();
 
   // table of the specialised contact loops, indexed by the bits of the flags
-  using Kernel = void (PairGranularRognon::*)();
+  using ContactLoop = void (PairGranularRognon::*)();
   template <std::size_t... I>
-  static constexpr std::array<Kernel, sizeof...(I)> make_kernels(std::index_sequence<I...>)
+  static constexpr std::array<ContactLoop, sizeof...(I)>
+  make_contact_loops(std::index_sequence<I...>)
   {
     return {{&PairGranularRognon::eval<int((I >> 4) & 1), int((I >> 3) & 1), int((I >> 2) & 1),
                                        int((I >> 1) & 1), int(I & 1)>...}};
   }
-  // geometry, kinematics and normal force of a touching pair
-  struct Contact {
-    double n[3], delta, reff, a, meff, vr[3], vnn, eta_n, fntot;
-  };
+  // geometry and kinematics of a touching pair, then its normal force
   template <int COHESION>
   inline void touching_contact(int i, int j, const Param &p, double delx, double dely, double delz,
-                               double rsq, double radi, double radj, Contact &c) const;
+                               double rsq, double radi, double radj,
+                               GranularCohesive::Contact &c) const;
   int find_neighbor_index(int, int);
   inline double effective_mass(int, int) const;
 };

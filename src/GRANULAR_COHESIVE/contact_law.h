@@ -1,0 +1,166 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   GRANULAR_COHESIVE package for LAMMPS
+
+   The contact law of the package as one function per combination of terms:
+   normal force (Hertz, Rognon cohesion, viscoelastic damping), sliding,
+   rolling and twisting resistance of a touching pair.  The contact loop of
+   pair granular/rognon, its single() and any other caller (a wall is a
+   grain of infinite radius and mass) evaluate contacts through it, so there
+   is one law.  It knows nothing of LAMMPS beyond plain arrays.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_GRANULAR_COHESIVE_CONTACT_LAW_H
+#define LMP_GRANULAR_COHESIVE_CONTACT_LAW_H
+
+#include "contact_kernels.h"
+
+namespace LAMMPS_NS {
+namespace GranularCohesive {
+
+  // contact law of one pair of grain types
+  struct ContactParam {
+    double kn;           // Hertz stiffness: F = kn sqrt(R_eff) delta^(3/2)
+    double eta_n0;       // viscoelastic damping: eta_n = eta_n0 m_eff a
+    double fc;           // cohesive force at contact
+    double range;        // cohesion range D beyond contact
+    double kt;           // sliding spring stiffness
+    double x_gt;         // tangential damping eta_t = x_gt eta_n
+    double mu_s;         // sliding friction coefficient
+    double fn0_shift;    // added to the net normal force for the Coulomb limit
+    int cohesion;        // 1 if "cohesion" was given
+    int tangential;      // 1 if "tangential" was given
+
+    bool attracts() const { return cohesion && (fc > 0.0); }
+    bool attracts_across_gap() const { return attracts() && (range > 0.0); }
+  };
+
+  // rolling and twisting resistance (fix friction/rolling, fix friction/twisting)
+  struct ResistanceParam {
+    double k_roll, gamma_roll, mu_roll;
+    bool twist_marshall;    // Marshall: coefficients from the sliding terms and a
+    double k_twist, gamma_twist, mu_twist;
+  };
+
+  // geometry and kinematics of a touching pair, n from j to i
+  struct Contact {
+    double n[3];     // unit normal
+    double delta;    // overlap > 0
+    double reff;     // R_i R_j / (R_i + R_j); R_i against a wall
+    double meff;     // reduced mass; m_i against a wall
+    double vr[3];    // v_i - v_j
+    double a;        // contact radius sqrt(R_eff delta)       (set by normal_force)
+    double vnn;      // vr . n                                 (set by normal_force)
+    double eta_n;    // normal damping coefficient             (set by normal_force)
+    double fntot;    // normal force, > 0 repulsive            (set by normal_force)
+  };
+
+  // where the springs of a contact record sit (the record is sliding 3,
+  // rolling 3, twisting 1 of the terms present)
+  struct HistoryLayout {
+    int rolling, twisting;
+  };
+
+  // forces and torques of one contact, and what single() reports of them
+  struct ContactForces {
+    double force[3];    // on i (on j: the opposite)
+    double torque_i[3], torque_j[3];
+    double sliding[3];                     // sliding force on i
+    double rolling[3];                     // rolling resistance force on i
+    double twisting;                       // twisting moment on i about n
+    bool rolling_limit, twisting_limit;    // the term sits at its Coulomb limit
+  };
+
+  /* ----------------------------------------------------------------------
+     the normal force F_ne + F_damp of a touching pair
+  ------------------------------------------------------------------------- */
+
+  template <int COHESION> GC_INLINE void normal_force(const ContactParam &p, Contact &c)
+  {
+    c.a = std::sqrt(c.reff * c.delta);
+    c.vnn = dot3(c.vr, c.n);
+    c.eta_n = p.eta_n0 * c.meff * c.a;
+    const double fne = COHESION ? rognon_contact_force(p.kn, c.a, c.delta, p.fc)
+                                : p.kn * c.a * c.delta;
+    c.fntot = fne - c.eta_n * c.vnn;
+  }
+
+  /* ----------------------------------------------------------------------
+     every force and torque of a touching pair after normal_force():
+     radi, radj and wi, wj are radii and angular velocities (a wall: radj = 0,
+     wj = 0); history is the contact record (nullptr without friction terms);
+     update = false evaluates without changing the springs
+  ------------------------------------------------------------------------- */
+
+  template <int SLIDING, int ROLLING, int TWISTING>
+  GC_INLINE void contact_forces(const ContactParam &p, const ResistanceParam &r, const Contact &c,
+                                double radi, double radj, const double *wi, const double *wj,
+                                double *history, const HistoryLayout &layout, double dt,
+                                bool update, ContactForces &out)
+  {
+    const double *n = c.n;
+    for (int d = 0; d < 3; d++) {
+      out.force[d] = c.fntot * n[d];
+      out.torque_i[d] = out.torque_j[d] = 0.0;
+      out.sliding[d] = out.rolling[d] = 0.0;
+    }
+    out.twisting = 0.0;
+    out.rolling_limit = out.twisting_limit = false;
+    if (!(SLIDING || ROLLING || TWISTING)) return;
+
+    const double fn0 = std::fabs(c.fntot + p.fn0_shift);
+
+    if (SLIDING && p.tangential) {
+      double vtr[3], nxf[3];
+      double *fs = out.sliding;
+      contact_sliding_velocity(c.vr, c.vnn, n, radi, wi, radj, wj, vtr);
+      spring_dashpot_slider(history, n, vtr, p.kt, p.x_gt * c.eta_n, p.mu_s * fn0, dt, update, fs);
+      for (int d = 0; d < 3; d++) out.force[d] += fs[d];
+      // torque arm: distance from each centre to the contact plane
+      cross3(n, fs, nxf);
+      const double armi = radi - 0.5 * c.delta, armj = radj - 0.5 * c.delta;
+      for (int d = 0; d < 3; d++) {
+        out.torque_i[d] -= armi * nxf[d];
+        out.torque_j[d] -= armj * nxf[d];
+      }
+    }
+
+    const double wrel[3] = {wi[0] - wj[0], wi[1] - wj[1], wi[2] - wj[2]};
+
+    if (ROLLING) {
+      double vroll[3], nxf[3];
+      double *fr = out.rolling;
+      cross3(wrel, n, vroll);
+      for (int d = 0; d < 3; d++) vroll[d] *= c.reff;
+      out.rolling_limit = spring_dashpot_slider(history + layout.rolling, n, vroll, r.k_roll,
+                                                r.gamma_roll, r.mu_roll * fn0, dt, update, fr);
+      cross3(n, fr, nxf);
+      for (int d = 0; d < 3; d++) {
+        out.torque_i[d] += c.reff * nxf[d];
+        out.torque_j[d] -= c.reff * nxf[d];
+      }
+    }
+
+    if (TWISTING) {
+      double k_tw, g_tw, m_crit;
+      if (r.twist_marshall) {
+        k_tw = 0.5 * p.kt * c.a * c.a;
+        g_tw = 0.5 * p.x_gt * c.eta_n * c.a * c.a;
+        m_crit = (2.0 / 3.0) * c.a * p.mu_s * fn0;
+      } else {
+        k_tw = r.k_twist;
+        g_tw = r.gamma_twist;
+        m_crit = r.mu_twist * fn0;
+      }
+      out.twisting_limit = angular_spring_dashpot_slider(
+          history[layout.twisting], dot3(wrel, n), k_tw, g_tw, m_crit, dt, update, out.twisting);
+      for (int d = 0; d < 3; d++) {
+        out.torque_i[d] += out.twisting * n[d];
+        out.torque_j[d] -= out.twisting * n[d];
+      }
+    }
+  }
+
+}    // namespace GranularCohesive
+}    // namespace LAMMPS_NS
+
+#endif
