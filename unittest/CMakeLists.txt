@@ -2,14 +2,29 @@
 #  - contact kernels alone (GoogleTest, no LAMMPS)
 #  - styles inside LAMMPS through its C++ API (GoogleTest + liblammps + plugin)
 #  - LAMMPS' own YAML force-style harness (test_pair_style of the LAMMPS build)
-#  - the same checks under MPI on 1, 2 and 4 ranks
+#  - the same checks under MPI on 1, 2 and 4 ranks; with a serial LAMMPS
+#    (BUILD_MPI off, the STUBS library) everything runs once, on one rank
 set(LAMMPS_BINARY_DIR "" CACHE PATH "LAMMPS build folder with liblammps and the test drivers")
 if(NOT EXISTS "${LAMMPS_BINARY_DIR}/liblammps.so")
   message(FATAL_ERROR "LAMMPS_BINARY_DIR must be a LAMMPS build with BUILD_SHARED_LIBS=on "
     "(got '${LAMMPS_BINARY_DIR}')")
 endif()
 find_package(GTest REQUIRED)
-find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec REQUIRED)
+if(BUILD_MPI)
+  find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec REQUIRED)
+  set(GC_EXAMPLE_NP 2)
+else()
+  set(GC_EXAMPLE_NP 1)
+endif()
+
+# the command prefix that starts a program on nprocs ranks (none when serial)
+function(gc_launcher var nprocs)
+  if(BUILD_MPI)
+    set(${var} ${MPIEXEC_EXECUTABLE} -np ${nprocs} PARENT_SCOPE)
+  else()
+    set(${var} "" PARENT_SCOPE)
+  endif()
+endfunction()
 
 add_library(liblammps SHARED IMPORTED)
 set_target_properties(liblammps PROPERTIES IMPORTED_LOCATION ${LAMMPS_BINARY_DIR}/liblammps.so)
@@ -38,9 +53,13 @@ function(add_lammps_test name)
 endfunction()
 
 function(register_lammps_test name nprocs)
+  if(NOT BUILD_MPI AND nprocs GREATER 1)
+    return()
+  endif()
   set(test_name ${name}_np${nprocs})
+  gc_launcher(launch ${nprocs})
   add_test(NAME ${test_name}
-    COMMAND ${MPIEXEC_EXECUTABLE} -np ${nprocs} $<TARGET_FILE:${name}>
+    COMMAND ${launch} $<TARGET_FILE:${name}>
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "${GC_TEST_ENVIRONMENT}"
     PROCESSORS ${nprocs})
@@ -100,8 +119,9 @@ function(add_example_test name nprocs input pass_regex)
   set(test_name Example:${name}_np${nprocs})
   set(folder ${CMAKE_CURRENT_BINARY_DIR}/examples/${name}_np${nprocs})
   file(MAKE_DIRECTORY ${folder})
+  gc_launcher(launch ${nprocs})
   add_test(NAME ${test_name}
-    COMMAND ${MPIEXEC_EXECUTABLE} -np ${nprocs} ${LAMMPS_BINARY_DIR}/lmp -in ${input}
+    COMMAND ${launch} ${LAMMPS_BINARY_DIR}/lmp -in ${input}
       -log none ${ARGN}
     WORKING_DIRECTORY ${folder})
   set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "${GC_TEST_ENVIRONMENT}"
@@ -110,34 +130,38 @@ endfunction()
 
 set(GC_SETTLE_SHORT -var potentials ${PROJECT_SOURCE_DIR}/potentials -var n 300 -var tau 30
   -var hold 20 -var nthermo 500)
+set(np ${GC_EXAMPLE_NP})
 foreach(model 1 2 3 4)
-  add_example_test(settling_model${model} 2 ${GC_EXAMPLES}/settling/in.settle
+  add_example_test(settling_model${model} ${np} ${GC_EXAMPLES}/settling/in.settle
     "settled: model ${model} n 300 tau_ramp 30 phi = 0[.][1-7]" -var model ${model}
     ${GC_SETTLE_SHORT})
 endforeach()
-add_example_test(settling_model4 1 ${GC_EXAMPLES}/settling/in.settle
-  "settled: model 4 n 300 tau_ramp 30 phi = 0[.][1-7]" ${GC_SETTLE_SHORT})
-add_example_test(settling_model4 4 ${GC_EXAMPLES}/settling/in.settle
-  "settled: model 4 n 300 tau_ramp 30 phi = 0[.][1-7]" ${GC_SETTLE_SHORT})
+if(BUILD_MPI)
+  foreach(nprocs 1 4)
+    add_example_test(settling_model4 ${nprocs} ${GC_EXAMPLES}/settling/in.settle
+      "settled: model 4 n 300 tau_ramp 30 phi = 0[.][1-7]" ${GC_SETTLE_SHORT})
+  endforeach()
+endif()
 # a run with restart files, then a second one continued from the first file
-add_example_test(settling_restart 2 ${GC_EXAMPLES}/settling/in.settle
+add_example_test(settling_restart ${np} ${GC_EXAMPLES}/settling/in.settle
   "settled: model 4 n 300 tau_ramp 30 phi = 0[.][1-7]" ${GC_SETTLE_SHORT} -var nrestart 2000)
-add_test(NAME Example:settling_resume_np2
-  COMMAND ${MPIEXEC_EXECUTABLE} -np 2 ${LAMMPS_BINARY_DIR}/lmp -in ${GC_EXAMPLES}/settling/in.settle
+gc_launcher(launch ${np})
+add_test(NAME Example:settling_resume_np${np}
+  COMMAND ${launch} ${LAMMPS_BINARY_DIR}/lmp -in ${GC_EXAMPLES}/settling/in.settle
     -log none ${GC_SETTLE_SHORT} -var nrestart 2000 -var resume 2000
-  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/examples/settling_restart_np2)
-set_tests_properties(Example:settling_restart_np2 PROPERTIES FIXTURES_SETUP settle_restart)
-set_tests_properties(Example:settling_resume_np2 PROPERTIES FIXTURES_REQUIRED settle_restart
-  ENVIRONMENT "${GC_TEST_ENVIRONMENT}" PROCESSORS 2 FAIL_REGULAR_EXPRESSION "ERROR"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/examples/settling_restart_np${np})
+set_tests_properties(Example:settling_restart_np${np} PROPERTIES FIXTURES_SETUP settle_restart)
+set_tests_properties(Example:settling_resume_np${np} PROPERTIES FIXTURES_REQUIRED settle_restart
+  ENVIRONMENT "${GC_TEST_ENVIRONMENT}" PROCESSORS ${np} FAIL_REGULAR_EXPRESSION "ERROR"
   PASS_REGULAR_EXPRESSION "read_restart.*\n(.*\n)*settled: model 4 n 300 tau_ramp 30 phi = 0[.][1-7]")
-add_example_test(aggregation 2 ${GC_EXAMPLES}/aggregation/in.aggregation
+add_example_test(aggregation ${np} ${GC_EXAMPLES}/aggregation/in.aggregation
   "Total wall time" -var n 300 -var steps 2000)
 
 set(GC_MAIN_JOB ${CMAKE_CURRENT_BINARY_DIR}/main_job)
 add_test(NAME MainJob:run COMMAND ${PROJECT_SOURCE_DIR}/bin/settle -var n 400 -var tau 100
   -var hold 50)
-set_tests_properties(MainJob:run PROPERTIES PROCESSORS 2 FIXTURES_SETUP main_job
-  ENVIRONMENT "${GC_TEST_ENVIRONMENT};OUT=${GC_MAIN_JOB};LMP=${LAMMPS_BINARY_DIR}/lmp")
+set_tests_properties(MainJob:run PROPERTIES PROCESSORS ${np} FIXTURES_SETUP main_job
+  ENVIRONMENT "${GC_TEST_ENVIRONMENT};OUT=${GC_MAIN_JOB};LMP=${LAMMPS_BINARY_DIR}/lmp;NP=${np}")
 add_test(NAME MainJob:outputs COMMAND ${GC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_main_job.py
   ${GC_MAIN_JOB})
 set_tests_properties(MainJob:outputs PROPERTIES FIXTURES_REQUIRED main_job)
