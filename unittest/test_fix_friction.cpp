@@ -109,6 +109,134 @@ INSTANTIATE_TEST_SUITE_P(Twisting, FrictionOracle,
                                            std::make_pair("sds 2.0 0.01 0.1", "sds 2.0 0.01 0.1")));
 
 /* ----------------------------------------------------------------------
+   per type pair: rolling and twisting coefficients in pair_coeff
+------------------------------------------------------------------------- */
+
+namespace {
+
+// stock pair_coeff of one type pair with rolling sds and twisting sds
+std::string stock_pair(const char *types, const char *rolling, const char *twisting)
+{
+  return fmt::format("pair_coeff {} hertz 1000 50 damping viscoelastic tangential linear_history "
+                     "285.7 0.5 0.5 rolling sds {} twisting sds {}\n",
+                     types, rolling, twisting);
+}
+
+std::string our_pair(const char *types, const std::string &extra)
+{
+  return fmt::format("pair_coeff {} kn 1000 damp 50 tangential 285.7 0.5 0.5 {}\n", types, extra);
+}
+
+// the three coefficient sets of the bidisperse test packing
+const char *ROLL11 = "285.7 0.5 0.5", *ROLL22 = "100 0.3 0.2", *ROLL12 = "150 0.4 0.3";
+const char *TWIST11 = "2.0 0.01 0.1", *TWIST22 = "1.0 0.02 0.05", *TWIST12 = "1.5 0.015 0.07";
+
+// geometric mean of two coefficient triples, printed exactly
+std::string mixed(const char *a, const char *b)
+{
+  double x[3], y[3];
+  std::sscanf(a, "%lf %lf %lf", &x[0], &x[1], &x[2]);
+  std::sscanf(b, "%lf %lf %lf", &y[0], &y[1], &y[2]);
+  return fmt::format("{:.17g} {:.17g} {:.17g}", std::sqrt(x[0] * y[0]), std::sqrt(x[1] * y[1]),
+                     std::sqrt(x[2] * y[2]));
+}
+
+}    // namespace
+
+TEST(PerTypePair, MatchesPairGranularWithDifferentCoefficientsPerPair)
+{
+  auto stock = run_closed("pair_style granular\n" + stock_pair("1 1", ROLL11, TWIST11) +
+                          stock_pair("2 2", ROLL22, TWIST22) + stock_pair("1 2", ROLL12, TWIST12));
+  auto ours =
+      run_closed("pair_style granular/rognon\n" +
+                 our_pair("1 1", fmt::format("rolling {} twisting sds {}", ROLL11, TWIST11)) +
+                 our_pair("2 2", fmt::format("rolling {} twisting sds {}", ROLL22, TWIST22)) +
+                 our_pair("1 2", fmt::format("rolling {} twisting sds {}", ROLL12, TWIST12)));
+  const double df0 = max_relative_difference(stock.f0, ours.f0);
+  const double dt0 = max_relative_difference(stock.t0, ours.t0);
+  const double df1 = max_relative_difference(stock.f1, ours.f1);
+  const double dt1 = max_relative_difference(stock.t1, ours.t1);
+  if (GcTest::comm_rank() == 0)
+    fmt::print("per-type-pair oracle: step 0 force {:.3g} torque {:.3g}; step 1000 force {:.3g} "
+               "torque {:.3g}\n",
+               df0, dt0, df1, dt1);
+  EXPECT_LE(df0, 1e-12);
+  EXPECT_LE(dt0, 1e-12);
+  EXPECT_LE(df1, 1e-6);
+  EXPECT_LE(dt1, 1e-6);
+  // the coefficients matter: one set for all pairs gives other torques
+  auto uniform =
+      run_closed("pair_style granular/rognon\n" +
+                 our_pair("* *", fmt::format("rolling {} twisting sds {}", ROLL11, TWIST11)));
+  EXPECT_GT(max_relative_difference(uniform.t1, ours.t1), 1e-3);
+}
+
+TEST(PerTypePair, UnsetPairsMixAndTheFixesFillWhatPairCoeffLeaves)
+{
+  // 1-2 not given: geometric means of 1-1 and 2-2
+  const std::string explicit12 = "pair_style granular/rognon\n" +
+      our_pair("1 1", fmt::format("rolling {} twisting sds {}", ROLL11, TWIST11)) +
+      our_pair("2 2", fmt::format("rolling {} twisting sds {}", ROLL22, TWIST22)) +
+      our_pair("1 2",
+               fmt::format("rolling {} twisting sds {}", mixed(ROLL11, ROLL22),
+                           mixed(TWIST11, TWIST22)));
+  auto reference = run_closed(explicit12);
+  auto mixing =
+      run_closed("pair_style granular/rognon\n" +
+                 our_pair("1 1", fmt::format("rolling {} twisting sds {}", ROLL11, TWIST11)) +
+                 our_pair("2 2", fmt::format("rolling {} twisting sds {}", ROLL22, TWIST22)));
+  EXPECT_EQ(max_relative_difference(reference.f1, mixing.f1), 0.0);
+  EXPECT_EQ(max_relative_difference(reference.t1, mixing.t1), 0.0);
+  // the fixes give 1-1 its terms; 1-2 mixes the fixes' 1-1 with 2-2's own
+  auto filled = run_closed(
+      "pair_style granular/rognon\n" + our_pair("1 1", "") +
+      our_pair("2 2", fmt::format("rolling {} twisting sds {}", ROLL22, TWIST22)) +
+      fmt::format("fix roll all friction/rolling {}\nfix twist all friction/twisting sds {}\n",
+                  ROLL11, TWIST11));
+  EXPECT_EQ(max_relative_difference(reference.f1, filled.f1), 0.0);
+  EXPECT_EQ(max_relative_difference(reference.t1, filled.t1), 0.0);
+}
+
+TEST(PerTypePair, CoefficientsSurviveDataFilesAndRestarts)
+{
+  const std::string file = fmt::format("per_type_np{}", GcTest::comm_size());
+  const std::string model = "pair_style granular/rognon\n" +
+      our_pair("1 1", fmt::format("rolling {} twisting marshall", ROLL11)) +
+      our_pair("2 2", fmt::format("rolling {} twisting marshall", ROLL22)) +
+      "fix 1 all nve/sphere\n";
+  // the data file holds every pair's coefficients: no pair_coeff needed.  Runs
+  // are compared with runs split the same way: in LAMMPS a run boundary and a
+  // write_restart between runs change the contact history's last digits
+  // (stock pair granular too), which the packing amplifies
+  const auto plain = GcTest::run_state(MPI_COMM_WORLD,
+                                       packing() + model + "write_data " + file +
+                                           ".data pair ij\nrun 300 post no\nrun 300 post no");
+  const auto from_data = GcTest::run_state(
+      MPI_COMM_WORLD,
+      "units lj\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+      "pair_style granular/rognon\nread_data " +
+          file +
+          ".data\n"
+          "timestep 0.001\nfix 1 all nve/sphere\nrun 300 post no\nrun 300 post no");
+  EXPECT_LE(max_relative_difference(plain.x, from_data.x), 1e-14);
+  EXPECT_LE(max_relative_difference(plain.torque, from_data.torque), 1e-12);
+  const auto uninterrupted = GcTest::run_state(
+      MPI_COMM_WORLD,
+      packing() + model + "run 300 post no\nwrite_restart " + file + ".restart\nrun 300 post no");
+  const auto continued =
+      GcTest::run_state(MPI_COMM_WORLD,
+                        "read_restart " + file +
+                            ".restart\ncomm_modify vel yes\nfix 1 all nve/sphere\nrun 300 post no");
+  EXPECT_LE(max_relative_difference(uninterrupted.x, continued.x), 1e-14);
+  EXPECT_LE(max_relative_difference(uninterrupted.torque, continued.torque), 1e-12);
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (GcTest::comm_rank() == 0) {
+    std::remove((file + ".data").c_str());
+    std::remove((file + ".restart").c_str());
+  }
+}
+
+/* ----------------------------------------------------------------------
    re-neighboring changes nothing: a run that rebuilds its lists every step
    equals one that never rebuilds them.  A contact may change orientation in
    a rebuilt list; its rolling and twisting springs must then be carried over

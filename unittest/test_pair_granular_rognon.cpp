@@ -479,11 +479,11 @@ TEST(Restart, UnknownCoefficientLayoutIsAnError)
   if (GcTest::comm_rank() == 0) {
     std::ifstream in(file, std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const int header[3] = {-2, 7, 2};
+    const int header[3] = {-3, 13, 4};
     const std::string pattern(reinterpret_cast<const char *>(header), sizeof(header));
     const auto where = bytes.find(pattern);
     ASSERT_NE(where, std::string::npos) << "no pair restart header in " << file;
-    const int values = 8;
+    const int values = 14;
     bytes.replace(where + sizeof(int), sizeof(int),
                   std::string(reinterpret_cast<const char *>(&values), sizeof(int)));
     std::ofstream(patched, std::ios::binary) << bytes;
@@ -491,7 +491,7 @@ TEST(Restart, UnknownCoefficientLayoutIsAnError)
   MPI_Barrier(MPI_COMM_WORLD);
   Lammps lmp(GcTest::one_rank());
   const std::string message = lmp.error_of("read_restart " + patched);
-  EXPECT_NE(message.find("coefficient layout version 2 with 8 values"), std::string::npos)
+  EXPECT_NE(message.find("coefficient layout version 3 with 14 values"), std::string::npos)
       << message;
   MPI_Barrier(MPI_COMM_WORLD);
   if (GcTest::comm_rank() == 0) {
@@ -517,7 +517,15 @@ TEST(BadInput, ErrorsNameTheOffendingKeyword)
       {"pair_coeff * * kn 1000 damp 10 tangential 1 2", "tangential"},
       {"pair_coeff * * kn 1000 damp 10 tangential 1 2 -3", "tangential"},
       {"pair_coeff * * kn 1000 damp 10 kn 5", "kn"},
-      {"pair_coeff * * kn 1000 damp 10 rolling 1 2 3", "rolling"},
+      {"pair_coeff * * kn 1000 damp 10 spinning 1 2 3", "spinning"},
+      {"pair_coeff * * kn 1000 damp 10 rolling 1 2", "rolling"},
+      {"pair_coeff * * kn 1000 damp 10 rolling 1 -2 0.5", "rolling damping g_r"},
+      {"pair_coeff * * kn 1000 damp 10 rolling 1 2 0.5 rolling 1 2 0.5", "rolling given twice"},
+      {"pair_coeff * * kn 1000 damp 10 twisting", "twisting"},
+      {"pair_coeff * * kn 1000 damp 10 twisting spring", "twisting model spring"},
+      {"pair_coeff * * kn 1000 damp 10 twisting sds 1 2", "twisting sds"},
+      {"pair_coeff * * kn 1000 damp 10 twisting sds 1 2 -0.1", "friction coefficient mu_tw"},
+      {"pair_coeff * * kn 1000 damp 10 twisting marshall", "give tangential as well"},
       {"pair_coeff 1 3 kn 1000 damp 10", "3"},
   };
   for (const auto &c : cases) {

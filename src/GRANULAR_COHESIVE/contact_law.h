@@ -17,28 +17,33 @@
 namespace LAMMPS_NS {
 namespace GranularCohesive {
 
+  // where a rolling or twisting term of a type pair comes from
+  enum TermSource { TERM_NONE = 0, TERM_COEFF = 1, TERM_FIX = 2 };
+
   // contact law of one pair of grain types
   struct ContactParam {
-    double kn;           // Hertz stiffness: F = kn sqrt(R_eff) delta^(3/2)
-    double eta_n0;       // viscoelastic damping: eta_n = eta_n0 m_eff a
-    double fc;           // cohesive force at contact
-    double range;        // cohesion range D beyond contact
-    double kt;           // sliding spring stiffness
-    double x_gt;         // tangential damping eta_t = x_gt eta_n
-    double mu_s;         // sliding friction coefficient
-    double fn0_shift;    // added to the net normal force for the Coulomb limit
-    int cohesion;        // 1 if "cohesion" was given
-    int tangential;      // 1 if "tangential" was given
+    double kn;             // Hertz stiffness: F = kn sqrt(R_eff) delta^(3/2)
+    double eta_n0;         // viscoelastic damping: eta_n = eta_n0 m_eff a
+    double fc;             // cohesive force at contact
+    double range;          // cohesion range D beyond contact
+    double kt;             // sliding spring stiffness
+    double x_gt;           // tangential damping eta_t = x_gt eta_n
+    double mu_s;           // sliding friction coefficient
+    double k_roll;         // rolling spring stiffness
+    double gamma_roll;     // rolling damping
+    double mu_roll;        // rolling friction coefficient
+    double k_twist;        // twisting sds: spring stiffness
+    double gamma_twist;    // twisting sds: damping
+    double mu_twist;       // twisting sds: friction coefficient
+    double fn0_shift;      // added to the net normal force for the Coulomb limit
+    int cohesion;          // 1 if "cohesion" was given
+    int tangential;        // 1 if "tangential" was given
+    int rolling;           // TermSource of the rolling term
+    int twisting;          // TermSource of the twisting term
+    int twist_marshall;    // 1: Marshall twisting (from the sliding terms and a), 0: sds
 
     bool attracts() const { return cohesion && (fc > 0.0); }
     bool attracts_across_gap() const { return attracts() && (range > 0.0); }
-  };
-
-  // rolling and twisting resistance (fix friction/rolling, fix friction/twisting)
-  struct ResistanceParam {
-    double k_roll, gamma_roll, mu_roll;
-    bool twist_marshall;    // Marshall: coefficients from the sliding terms and a
-    double k_twist, gamma_twist, mu_twist;
   };
 
   // geometry and kinematics of a touching pair, n from j to i
@@ -92,10 +97,10 @@ namespace GranularCohesive {
   ------------------------------------------------------------------------- */
 
   template <int SLIDING, int ROLLING, int TWISTING>
-  GC_INLINE void contact_forces(const ContactParam &p, const ResistanceParam &r, const Contact &c,
-                                double radi, double radj, const double *wi, const double *wj,
-                                double *history, const HistoryLayout &layout, double dt,
-                                bool update, ContactForces &out)
+  GC_INLINE void contact_forces(const ContactParam &p, const Contact &c, double radi, double radj,
+                                const double *wi, const double *wj, double *history,
+                                const HistoryLayout &layout, double dt, bool update,
+                                ContactForces &out)
   {
     const double *n = c.n;
     for (int d = 0; d < 3; d++) {
@@ -126,13 +131,13 @@ namespace GranularCohesive {
 
     const double wrel[3] = {wi[0] - wj[0], wi[1] - wj[1], wi[2] - wj[2]};
 
-    if (ROLLING) {
+    if (ROLLING && p.rolling) {
       double vroll[3], nxf[3];
       double *fr = out.rolling;
       cross3(wrel, n, vroll);
       for (int d = 0; d < 3; d++) vroll[d] *= c.reff;
-      out.rolling_limit = spring_dashpot_slider(history + layout.rolling, n, vroll, r.k_roll,
-                                                r.gamma_roll, r.mu_roll * fn0, dt, update, fr);
+      out.rolling_limit = spring_dashpot_slider(history + layout.rolling, n, vroll, p.k_roll,
+                                                p.gamma_roll, p.mu_roll * fn0, dt, update, fr);
       cross3(n, fr, nxf);
       for (int d = 0; d < 3; d++) {
         out.torque_i[d] += c.reff * nxf[d];
@@ -140,16 +145,16 @@ namespace GranularCohesive {
       }
     }
 
-    if (TWISTING) {
+    if (TWISTING && p.twisting) {
       double k_tw, g_tw, m_crit;
-      if (r.twist_marshall) {
+      if (p.twist_marshall) {
         k_tw = 0.5 * p.kt * c.a * c.a;
         g_tw = 0.5 * p.x_gt * c.eta_n * c.a * c.a;
         m_crit = (2.0 / 3.0) * c.a * p.mu_s * fn0;
       } else {
-        k_tw = r.k_twist;
-        g_tw = r.gamma_twist;
-        m_crit = r.mu_twist * fn0;
+        k_tw = p.k_twist;
+        g_tw = p.gamma_twist;
+        m_crit = p.mu_twist * fn0;
       }
       out.twisting_limit = angular_spring_dashpot_slider(
           history[layout.twisting], dot3(wrel, n), k_tw, g_tw, m_crit, dt, update, out.twisting);

@@ -92,10 +92,11 @@ PairGranularRognon::PairGranularRognon(LAMMPS *lmp) :
   any_cohesion = any_range = any_tangential = 0;
   history_terms = 0;
   restart_history_terms = -1;
+  restart_layout = {0, 0};
   use_history = 0;
   size_history = 0;
   layout = HistoryLayout{0, 0};
-  resistance = ResistanceParam{};
+  any_rolling = any_twisting = 0;
   beyond_contact = 0;
   nondefault_history_transfer = 0;
 
@@ -170,6 +171,7 @@ void PairGranularRognon::settings(int narg, char **arg)
 
 /* ----------------------------------------------------------------------
    pair_coeff I J kn K damp ETA [cohesion FC D] [tangential KT XGT MU]
+                [rolling KR GR MUR] [twisting marshall | twisting sds KTW GTW MUTW]
 ------------------------------------------------------------------------- */
 
 void PairGranularRognon::coeff(int narg, char **arg)
@@ -224,11 +226,38 @@ void PairGranularRognon::coeff(int narg, char **arg)
       p.mu_s = value(iarg + 3, "tangential", "friction coefficient mu_s");
       p.tangential = 1;
       iarg += 4;
+    } else if (strcmp(arg[iarg], "rolling") == 0) {
+      require(iarg, 3, "rolling", p.rolling);
+      p.k_roll = value(iarg + 1, "rolling", "stiffness k_r");
+      p.gamma_roll = value(iarg + 2, "rolling", "damping g_r");
+      p.mu_roll = value(iarg + 3, "rolling", "friction coefficient mu_r");
+      p.rolling = TERM_COEFF;
+      iarg += 4;
+    } else if (strcmp(arg[iarg], "twisting") == 0) {
+      require(iarg, 1, "twisting", p.twisting);
+      if (strcmp(arg[iarg + 1], "marshall") == 0) {
+        p.twist_marshall = 1;
+        iarg += 2;
+      } else if (strcmp(arg[iarg + 1], "sds") == 0) {
+        require(iarg, 4, "twisting sds", false);
+        p.k_twist = value(iarg + 2, "twisting sds", "stiffness k_tw");
+        p.gamma_twist = value(iarg + 3, "twisting sds", "damping g_tw");
+        p.mu_twist = value(iarg + 4, "twisting sds", "friction coefficient mu_tw");
+        iarg += 5;
+      } else
+        error->all(FLERR,
+                   "Unknown pair_coeff granular/rognon twisting model {}: use marshall or sds",
+                   arg[iarg + 1]);
+      p.twisting = TERM_COEFF;
     } else
       error->all(FLERR, "Unknown pair_coeff granular/rognon keyword {}", arg[iarg]);
   }
   if (!have_kn) error->all(FLERR, "Pair_coeff granular/rognon requires keyword kn");
   if (!have_damp) error->all(FLERR, "Pair_coeff granular/rognon requires keyword damp");
+  if (p.twisting && p.twist_marshall && !p.tangential)
+    error->all(FLERR,
+               "Pair_coeff granular/rognon twisting marshall takes its coefficients from "
+               "the tangential term: give tangential as well, or use twisting sds");
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
@@ -244,7 +273,9 @@ void PairGranularRognon::coeff(int narg, char **arg)
 /* ----------------------------------------------------------------------
    unset I,J from I,I and J,J: geometric mean of stiffnesses, damping,
    cohesive force and friction, arithmetic mean of the range; a term given
-   for only one of the two types is absent for the pair
+   for only one of the two types is absent for the pair.  Rolling and
+   twisting mix from I,I and J,J as the run uses them (their own or the
+   fixes' values); the result counts as the fixes' if either one does.
 ------------------------------------------------------------------------- */
 
 void PairGranularRognon::mix_param(int i, int j)
@@ -266,6 +297,27 @@ void PairGranularRognon::mix_param(int i, int j)
     p.x_gt = sqrt(pi.x_gt * pj.x_gt);
     p.mu_s = sqrt(pi.mu_s * pj.mu_s);
   }
+  auto mixed_source = [](int a, int b) {
+    return (a == TERM_FIX || b == TERM_FIX) ? TERM_FIX : a;
+  };
+  if (pi.rolling && pj.rolling) {
+    p.rolling = mixed_source(pi.rolling, pj.rolling);
+    p.k_roll = sqrt(pi.k_roll * pj.k_roll);
+    p.gamma_roll = sqrt(pi.gamma_roll * pj.gamma_roll);
+    p.mu_roll = sqrt(pi.mu_roll * pj.mu_roll);
+  }
+  if (pi.twisting && pj.twisting) {
+    if (pi.twist_marshall != pj.twist_marshall)
+      error->all(FLERR,
+                 "Pair granular/rognon cannot mix twisting marshall of one type with twisting "
+                 "sds of the other for types {} {}: give pair_coeff {} {} explicitly",
+                 i, j, i, j);
+    p.twisting = mixed_source(pi.twisting, pj.twisting);
+    p.twist_marshall = pi.twist_marshall;
+    p.k_twist = sqrt(pi.k_twist * pj.k_twist);
+    p.gamma_twist = sqrt(pi.gamma_twist * pj.gamma_twist);
+    p.mu_twist = sqrt(pi.mu_twist * pj.mu_twist);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -275,7 +327,7 @@ void PairGranularRognon::mix_param(int i, int j)
 
 void PairGranularRognon::update_pair_flags()
 {
-  any_cohesion = any_range = any_tangential = 0;
+  any_cohesion = any_range = any_tangential = any_rolling = any_twisting = 0;
   const int n = atom->ntypes;
   for (int i = 1; i <= n; i++) {
     for (int j = i; j <= n; j++) {
@@ -284,8 +336,51 @@ void PairGranularRognon::update_pair_flags()
       if (p.attracts()) any_cohesion = 1;
       if (p.attracts_across_gap()) any_range = 1;
       if (p.tangential) any_tangential = 1;
+      if (p.rolling == TERM_COEFF) any_rolling = 1;
+      if (p.twisting == TERM_COEFF) any_twisting = 1;
     }
   }
+}
+
+/* ----------------------------------------------------------------------
+   fix friction/rolling and fix friction/twisting give their term to every
+   explicitly set type pair that has none of its own (mixed pairs get it
+   from their diagonal pairs in init_one)
+------------------------------------------------------------------------- */
+
+void PairGranularRognon::apply_friction_fixes()
+{
+  auto rolling = modify->get_fix_by_style("^friction/rolling$");
+  auto twisting = modify->get_fix_by_style("^friction/twisting$");
+  fix_rolling = rolling.empty() ? nullptr : dynamic_cast<FixFrictionRolling *>(rolling.front());
+  fix_twisting = twisting.empty() ? nullptr : dynamic_cast<FixFrictionTwisting *>(twisting.front());
+  if (fix_twisting && fix_twisting->marshall && !any_tangential)
+    error->all(FLERR,
+               "Fix friction/twisting marshall takes its coefficients from the tangential terms "
+               "of pair granular/rognon: give tangential coefficients or use twisting sds");
+
+  const int n = atom->ntypes;
+  for (int i = 1; i <= n; i++) {
+    for (int j = i; j <= n; j++) {
+      if (!setflag[i][j]) continue;
+      Param &p = param[i][j];
+      if (p.rolling != TERM_COEFF) {
+        p.rolling = fix_rolling ? TERM_FIX : TERM_NONE;
+        p.k_roll = fix_rolling ? fix_rolling->k_roll : 0.0;
+        p.gamma_roll = fix_rolling ? fix_rolling->gamma_roll : 0.0;
+        p.mu_roll = fix_rolling ? fix_rolling->mu_roll : 0.0;
+      }
+      if (p.twisting != TERM_COEFF) {
+        p.twisting = fix_twisting ? TERM_FIX : TERM_NONE;
+        p.twist_marshall = (fix_twisting && fix_twisting->marshall) ? 1 : 0;
+        p.k_twist = fix_twisting ? fix_twisting->k_twist : 0.0;
+        p.gamma_twist = fix_twisting ? fix_twisting->gamma_twist : 0.0;
+        p.mu_twist = fix_twisting ? fix_twisting->mu_twist : 0.0;
+      }
+    }
+  }
+  if (fix_rolling) any_rolling = 1;
+  if (fix_twisting) any_twisting = 1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -306,6 +401,7 @@ void PairGranularRognon::init_style()
   }
 
   update_pair_flags();
+  apply_friction_fixes();
   dt = update->dt;
 
   setup_history();
@@ -359,31 +455,10 @@ static std::string history_description(int terms, int sliding, int rolling, int 
 
 void PairGranularRognon::setup_history()
 {
-  auto rolling = modify->get_fix_by_style("^friction/rolling$");
-  auto twisting = modify->get_fix_by_style("^friction/twisting$");
-  fix_rolling = rolling.empty() ? nullptr : dynamic_cast<FixFrictionRolling *>(rolling.front());
-  fix_twisting = twisting.empty() ? nullptr : dynamic_cast<FixFrictionTwisting *>(twisting.front());
-  if (fix_twisting && fix_twisting->marshall && !any_tangential)
-    error->all(FLERR,
-               "Fix friction/twisting marshall takes its coefficients from the tangential terms "
-               "of pair granular/rognon: give tangential coefficients or use twisting sds");
-  resistance = ResistanceParam{};
-  if (fix_rolling) {
-    resistance.k_roll = fix_rolling->k_roll;
-    resistance.gamma_roll = fix_rolling->gamma_roll;
-    resistance.mu_roll = fix_rolling->mu_roll;
-  }
-  if (fix_twisting) {
-    resistance.twist_marshall = fix_twisting->marshall;
-    resistance.k_twist = fix_twisting->k_twist;
-    resistance.gamma_twist = fix_twisting->gamma_twist;
-    resistance.mu_twist = fix_twisting->mu_twist;
-  }
-
   int terms = 0;
   if (any_tangential) terms |= HISTORY_SLIDING;
-  if (fix_rolling) terms |= HISTORY_ROLLING;
-  if (fix_twisting) terms |= HISTORY_TWISTING;
+  if (any_rolling) terms |= HISTORY_ROLLING;
+  if (any_twisting) terms |= HISTORY_TWISTING;
 
   auto describe = [&](int bits) {
     return history_description(bits, HISTORY_SLIDING, HISTORY_ROLLING, HISTORY_TWISTING);
@@ -550,8 +625,8 @@ void PairGranularRognon::compute(int eflag, int vflag)
   }
 
   static constexpr auto loops = make_contact_loops(std::make_index_sequence<32>());
-  const int index = (any_cohesion << 4) | (any_tangential << 3) | ((fix_rolling ? 1 : 0) << 2) |
-      ((fix_twisting ? 1 : 0) << 1) | (evflag ? 1 : 0);
+  const int index = (any_cohesion << 4) | (any_tangential << 3) | (any_rolling << 2) |
+      (any_twisting << 1) | (evflag ? 1 : 0);
   (this->*loops[index])();
 }
 
@@ -698,8 +773,8 @@ void PairGranularRognon::eval()
         history = &allhistory[size_history * jj];
       }
       ContactForces out;
-      contact_forces<SLIDING, ROLLING, TWISTING>(p, resistance, c, radi, radj, omega[i], omega[j],
-                                                 history, layout, dt, history_update, out);
+      contact_forces<SLIDING, ROLLING, TWISTING>(p, c, radi, radj, omega[i], omega[j], history,
+                                                 layout, dt, history_update, out);
       const double fx = out.force[0], fy = out.force[1], fz = out.force[2];
       const bool to_j = newton_pair || (j < nlocal);
       if (HISTORY) {
@@ -708,11 +783,11 @@ void PairGranularRognon::eval()
           for (int d = 0; d < 3; d++) torque[j][d] += out.torque_j[d];
         // a contact with a ghost is seen by both owners: each counts half
         const double weight = to_j ? 1.0 : 0.5;
-        if (ROLLING) {
+        if (ROLLING && p.rolling) {
           nroll += weight;
           if (out.rolling_limit) nroll_limit += weight;
         }
-        if (TWISTING) {
+        if (TWISTING && p.twisting) {
           ntwist += weight;
           if (out.twisting_limit) ntwist_limit += weight;
         }
@@ -729,18 +804,23 @@ void PairGranularRognon::eval()
     }
   }
 
-  if (ROLLING) fix_rolling->set_tally(nroll, nroll_limit);
-  if (TWISTING) fix_twisting->set_tally(ntwist, ntwist_limit);
+  if (fix_rolling) fix_rolling->set_tally(nroll, nroll_limit);
+  if (fix_twisting) fix_twisting->set_tally(ntwist, ntwist_limit);
 }
 
 /* ----------------------------------------------------------------------
    restart: a header (minus the layout version, values and flags per
    coefficient set), the global settings, then the coefficients of every set
-   I <= J.  Files of version 1 had no header and start with fncrit_mode >= 0.
+   I <= J.  Layout 3 has the rolling and twisting terms given in pair_coeff
+   (the fixes' values are not stored: the fixes are defined again); layout 2
+   has 7 values and 2 flags; files of layout 1 had no header and start with
+   fncrit_mode >= 0.
 ------------------------------------------------------------------------- */
 
-static constexpr int RESTART_VERSION = 2;
-static constexpr int RESTART_VALUES = 7, RESTART_FLAGS = 2;
+static constexpr int RESTART_VERSION = 3;
+static constexpr int RESTART_VALUES = 13, RESTART_FLAGS = 4;
+static constexpr int RESTART_VALUES_V2 = 7, RESTART_FLAGS_V2 = 2;
+enum { RESTART_TWIST_NONE = 0, RESTART_TWIST_MARSHALL = 1, RESTART_TWIST_SDS = 2 };
 
 void PairGranularRognon::write_restart_settings(FILE *fp)
 {
@@ -752,24 +832,29 @@ void PairGranularRognon::write_restart_settings(FILE *fp)
 
 void PairGranularRognon::read_restart_settings(FILE *fp)
 {
+  restart_layout = {RESTART_VALUES_V2, RESTART_FLAGS_V2};
   if (comm->me == 0) {
     int first;
     utils::sfread(FLERR, &first, sizeof(int), 1, fp, nullptr, error);
     if (first < 0) {
       int counts[2];
       utils::sfread(FLERR, counts, sizeof(int), 2, fp, nullptr, error);
-      if ((-first > RESTART_VERSION) || (counts[0] != RESTART_VALUES) ||
-          (counts[1] != RESTART_FLAGS))
+      const bool known = (-first == RESTART_VERSION && counts[0] == RESTART_VALUES &&
+                          counts[1] == RESTART_FLAGS) ||
+          (-first == 2 && counts[0] == RESTART_VALUES_V2 && counts[1] == RESTART_FLAGS_V2);
+      if (!known)
         error->one(FLERR,
                    "Pair granular/rognon: the restart file has coefficient layout version {} with "
-                   "{} values and {} flags per set; this version reads layout {} ({} and {})",
+                   "{} values and {} flags per set; this version reads layouts 1 to {} ({} and {})",
                    -first, counts[0], counts[1], RESTART_VERSION, RESTART_VALUES, RESTART_FLAGS);
+      restart_layout = {counts[0], counts[1]};
       utils::sfread(FLERR, &fncrit_mode, sizeof(int), 1, fp, nullptr, error);
     } else
       fncrit_mode = first;
     utils::sfread(FLERR, &restart_history_terms, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&fncrit_mode, 1, MPI_INT, 0, world);
+  MPI_Bcast(restart_layout.data(), 2, MPI_INT, 0, world);
   // the history fix is created anew by init_style(), which checks that the
   // friction terms match the record layout of the restart file
   MPI_Bcast(&restart_history_terms, 1, MPI_INT, 0, world);
@@ -783,8 +868,14 @@ void PairGranularRognon::write_restart(FILE *fp)
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (setflag[i][j]) {
         const Param &p = param[i][j];
-        const double values[RESTART_VALUES] = {p.kn, p.eta_n0, p.fc, p.range, p.kt, p.x_gt, p.mu_s};
-        const int flags[RESTART_FLAGS] = {p.cohesion, p.tangential};
+        const double values[RESTART_VALUES] = {
+            p.kn,     p.eta_n0,     p.fc,      p.range,   p.kt,          p.x_gt,    p.mu_s,
+            p.k_roll, p.gamma_roll, p.mu_roll, p.k_twist, p.gamma_twist, p.mu_twist};
+        int twist = RESTART_TWIST_NONE;
+        if (p.twisting == TERM_COEFF)
+          twist = p.twist_marshall ? RESTART_TWIST_MARSHALL : RESTART_TWIST_SDS;
+        const int flags[RESTART_FLAGS] = {p.cohesion, p.tangential,
+                                          (p.rolling == TERM_COEFF) ? 1 : 0, twist};
         fwrite(values, sizeof(double), RESTART_VALUES, fp);
         fwrite(flags, sizeof(int), RESTART_FLAGS, fp);
       }
@@ -798,16 +889,18 @@ void PairGranularRognon::read_restart(FILE *fp)
   allocate();
 
   const int me = comm->me;
+  const int nvalues = restart_layout[0], nflags = restart_layout[1];
   for (int i = 1; i <= atom->ntypes; i++) {
     for (int j = i; j <= atom->ntypes; j++) {
       if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
       if (!setflag[i][j]) continue;
-      double values[RESTART_VALUES];
-      int flags[RESTART_FLAGS];
+      // an older layout leaves the rolling and twisting entries zero
+      double values[RESTART_VALUES] = {};
+      int flags[RESTART_FLAGS] = {};
       if (me == 0) {
-        utils::sfread(FLERR, values, sizeof(double), RESTART_VALUES, fp, nullptr, error);
-        utils::sfread(FLERR, flags, sizeof(int), RESTART_FLAGS, fp, nullptr, error);
+        utils::sfread(FLERR, values, sizeof(double), nvalues, fp, nullptr, error);
+        utils::sfread(FLERR, flags, sizeof(int), nflags, fp, nullptr, error);
       }
       MPI_Bcast(values, RESTART_VALUES, MPI_DOUBLE, 0, world);
       MPI_Bcast(flags, RESTART_FLAGS, MPI_INT, 0, world);
@@ -822,12 +915,26 @@ void PairGranularRognon::read_restart(FILE *fp)
       p.mu_s = values[6];
       p.cohesion = flags[0];
       p.tangential = flags[1];
+      if (flags[2]) {
+        p.rolling = TERM_COEFF;
+        p.k_roll = values[7];
+        p.gamma_roll = values[8];
+        p.mu_roll = values[9];
+      }
+      if (flags[3] != RESTART_TWIST_NONE) {
+        p.twisting = TERM_COEFF;
+        p.twist_marshall = (flags[3] == RESTART_TWIST_MARSHALL) ? 1 : 0;
+        p.k_twist = values[10];
+        p.gamma_twist = values[11];
+        p.mu_twist = values[12];
+      }
     }
   }
 }
 
 /* ----------------------------------------------------------------------
-   data file: the coefficients in pair_coeff syntax
+   data file: the coefficients in pair_coeff syntax (rolling and twisting
+   where pair_coeff gave them; the fixes' terms belong to the input)
 ------------------------------------------------------------------------- */
 
 static std::string coeff_text(const PairGranularRognon::Param &p)
@@ -836,6 +943,15 @@ static std::string coeff_text(const PairGranularRognon::Param &p)
   if (p.cohesion) text += fmt::format(" cohesion {:.16g} {:.16g}", p.fc, p.range);
   if (p.tangential)
     text += fmt::format(" tangential {:.16g} {:.16g} {:.16g}", p.kt, p.x_gt, p.mu_s);
+  if (p.rolling == TERM_COEFF)
+    text += fmt::format(" rolling {:.16g} {:.16g} {:.16g}", p.k_roll, p.gamma_roll, p.mu_roll);
+  if (p.twisting == TERM_COEFF) {
+    if (p.twist_marshall)
+      text += " twisting marshall";
+    else
+      text += fmt::format(" twisting sds {:.16g} {:.16g} {:.16g}", p.k_twist, p.gamma_twist,
+                          p.mu_twist);
+  }
   return text;
 }
 
@@ -883,13 +999,12 @@ int PairGranularRognon::find_neighbor_index(int i, int j)
 ------------------------------------------------------------------------- */
 
 template <int SLIDING, int ROLLING, int TWISTING>
-static void single_contact_forces(const PairGranularRognon::Param &p, const ResistanceParam &r,
-                                  const Contact &c, double radi, double radj, const double *wi,
-                                  const double *wj, double *history, const HistoryLayout &layout,
-                                  double dt, ContactForces &out)
+static void single_contact_forces(const PairGranularRognon::Param &p, const Contact &c, double radi,
+                                  double radj, const double *wi, const double *wj, double *history,
+                                  const HistoryLayout &layout, double dt, ContactForces &out)
 {
-  contact_forces<SLIDING, ROLLING, TWISTING>(p, r, c, radi, radj, wi, wj, history, layout, dt,
-                                             false, out);
+  contact_forces<SLIDING, ROLLING, TWISTING>(p, c, radi, radj, wi, wj, history, layout, dt, false,
+                                             out);
 }
 
 double PairGranularRognon::single(int i, int j, int itype, int jtype, double rsq,
@@ -926,9 +1041,9 @@ double PairGranularRognon::single(int i, int j, int itype, int jtype, double rsq
     for (int k = 0; k < size_history; k++)
       history[k] = fix_history->firstvalue[i][size_history * jj + k];
 
-  using Evaluate = void (*)(const Param &, const ResistanceParam &, const Contact &, double, double,
-                            const double *, const double *, double *, const HistoryLayout &, double,
-                            ContactForces &);
+  using Evaluate =
+      void (*)(const Param &, const Contact &, double, double, const double *, const double *,
+               double *, const HistoryLayout &, double, ContactForces &);
   static constexpr Evaluate evaluate[8] = {
       single_contact_forces<0, 0, 0>, single_contact_forces<0, 0, 1>,
       single_contact_forces<0, 1, 0>, single_contact_forces<0, 1, 1>,
@@ -937,7 +1052,7 @@ double PairGranularRognon::single(int i, int j, int itype, int jtype, double rsq
   const int terms = ((history_terms & HISTORY_SLIDING) ? 4 : 0) |
       ((history_terms & HISTORY_ROLLING) ? 2 : 0) | ((history_terms & HISTORY_TWISTING) ? 1 : 0);
   ContactForces out;
-  evaluate[terms](p, resistance, c, radi, radj, omega[i], omega[j], history, layout, dt, out);
+  evaluate[terms](p, c, radi, radj, omega[i], omega[j], history, layout, dt, out);
   for (int d = 0; d < 3; d++) {
     svector[d] = out.sliding[d];
     svector[6 + d] = out.rolling[d];

@@ -50,17 +50,19 @@ class PairGranularRognon : public Pair {
   double dt;
   int freeze_group_bit;
   int any_cohesion, any_range, any_tangential;
+  int any_rolling, any_twisting;    // the scene has the term (pair_coeff or fix)
 
-  // friction terms held by fixes, evaluated here
+  // rolling and twisting for every type pair without them in pair_coeff,
+  // evaluated here
   class FixFrictionRolling *fix_rolling;
   class FixFrictionTwisting *fix_twisting;
-  GranularCohesive::ResistanceParam resistance;    // their coefficients
 
   // contact history: one record per contact, the springs of the terms
   // present, in the order sliding (3 values), rolling (3), twisting (1)
   enum { HISTORY_SLIDING = 1, HISTORY_ROLLING = 2, HISTORY_TWISTING = 4 };
-  int history_terms;            // HISTORY_* bits of the current record
-  int restart_history_terms;    // record layout found in a restart file, -1 if none
+  int history_terms;                    // HISTORY_* bits of the current record
+  int restart_history_terms;            // record layout found in a restart file, -1 if none
+  std::array<int, 2> restart_layout;    // values and flags per coefficient set in it
   int use_history;
   int size_history;                          // values per contact record
   GranularCohesive::HistoryLayout layout;    // where rolling and twisting springs sit
@@ -75,6 +77,7 @@ class PairGranularRognon : public Pair {
   void allocate();
   void mix_param(int, int);
   void update_pair_flags();
+  void apply_friction_fixes();
   void check_timestep();
   void setup_history();
   template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG> void eval();
