@@ -75,6 +75,23 @@ Snapshot run_closed(const std::string &model)
   return s;
 }
 
+// forces and torques of ours against stock pair granular at step 0 and 1000
+void expect_matches_stock(const Snapshot &stock, const Snapshot &ours, const std::string &label)
+{
+  const double df0 = max_relative_difference(stock.f0, ours.f0);
+  const double dt0 = max_relative_difference(stock.t0, ours.t0);
+  const double df1 = max_relative_difference(stock.f1, ours.f1);
+  const double dt1 = max_relative_difference(stock.t1, ours.t1);
+  if (GcTest::comm_rank() == 0)
+    fmt::print("{}: step 0 force {:.3g} torque {:.3g}; step 1000 force {:.3g} torque {:.3g}; {} "
+               "neighbor list builds\n",
+               label, df0, dt0, df1, dt1, ours.rebuilds);
+  EXPECT_LE(df0, 1e-12) << label;
+  EXPECT_LE(dt0, 1e-12) << label;
+  EXPECT_LE(df1, 1e-6) << label;
+  EXPECT_LE(dt1, 1e-6) << label;
+}
+
 }    // namespace
 
 /* ----------------------------------------------------------------------
@@ -90,18 +107,7 @@ TEST_P(FrictionOracle, MatchesPairGranularWithRollingAndTwisting)
   auto ours =
       run_closed(std::string(OURS_SLIDING) + "fix twist all friction/twisting " + our_twist);
   EXPECT_GE(ours.rebuilds, 5);
-  const double df0 = max_relative_difference(stock.f0, ours.f0);
-  const double dt0 = max_relative_difference(stock.t0, ours.t0);
-  const double df1 = max_relative_difference(stock.f1, ours.f1);
-  const double dt1 = max_relative_difference(stock.t1, ours.t1);
-  if (GcTest::comm_rank() == 0)
-    fmt::print("friction oracle (twisting {}): step 0 force {:.3g} torque {:.3g}; step 1000 "
-               "force {:.3g} torque {:.3g}; {} neighbor list builds\n",
-               our_twist, df0, dt0, df1, dt1, ours.rebuilds);
-  EXPECT_LE(df0, 1e-12);
-  EXPECT_LE(dt0, 1e-12);
-  EXPECT_LE(df1, 1e-6);
-  EXPECT_LE(dt1, 1e-6);
+  expect_matches_stock(stock, ours, fmt::format("friction oracle (twisting {})", our_twist));
 }
 
 INSTANTIATE_TEST_SUITE_P(Twisting, FrictionOracle,
@@ -152,18 +158,7 @@ TEST(PerTypePair, MatchesPairGranularWithDifferentCoefficientsPerPair)
                  our_pair("1 1", fmt::format("rolling {} twisting sds {}", ROLL11, TWIST11)) +
                  our_pair("2 2", fmt::format("rolling {} twisting sds {}", ROLL22, TWIST22)) +
                  our_pair("1 2", fmt::format("rolling {} twisting sds {}", ROLL12, TWIST12)));
-  const double df0 = max_relative_difference(stock.f0, ours.f0);
-  const double dt0 = max_relative_difference(stock.t0, ours.t0);
-  const double df1 = max_relative_difference(stock.f1, ours.f1);
-  const double dt1 = max_relative_difference(stock.t1, ours.t1);
-  if (GcTest::comm_rank() == 0)
-    fmt::print("per-type-pair oracle: step 0 force {:.3g} torque {:.3g}; step 1000 force {:.3g} "
-               "torque {:.3g}\n",
-               df0, dt0, df1, dt1);
-  EXPECT_LE(df0, 1e-12);
-  EXPECT_LE(dt0, 1e-12);
-  EXPECT_LE(df1, 1e-6);
-  EXPECT_LE(dt1, 1e-6);
+  expect_matches_stock(stock, ours, "per-type-pair oracle");
   // the coefficients matter: one set for all pairs gives other torques
   auto uniform =
       run_closed("pair_style granular/rognon\n" +
