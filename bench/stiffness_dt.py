@@ -5,8 +5,8 @@
 gc_kscale (k_n = 1000 gc_kscale, everything else scaled with it, see
 potentials/README.md) and time-step scale gc_dtscale (dt = 0.01 gc_dtscale
 gc_kscale^(-1/3)), for every model, ramp time and seed; resumable like the
-sweep.  'report' compares each setting with the reference (gc_kscale 1,
-gc_dtscale 1, i.e. today's parameter sets at dt 0.01):
+sweep.  'report' compares each setting with the reference (REFERENCE: the
+parameter sets' default gc_kscale 3, i.e. k_n 3000, and gc_dtscale 1):
 
   mean phi_settled over seeds with its standard error, the error against
   the reference with the standard error of the difference, f_v and N_dv,
@@ -45,6 +45,7 @@ DTSCALES = {1: ("1", "2", "4", "8"), 2: ("1", "2", "4", "8"), 3: ("1", "2", "4")
             4: ("1", "2", "4")}
 HOLD = {1: 3000.0, 2: 1000.0, 3: 1000.0, 4: 1000.0}   # frictionless grains settle slowly
 TOLERANCE = 0.005
+REFERENCE = (3.0, 1.0)       # (gc_kscale, gc_dtscale) of the parameter sets' defaults
 COHESIVE = (3, 4)
 F_C, P_TARG = 0.3, 1e-3      # the parameter sets' F_c and in.settle's P_targ
 
@@ -90,8 +91,8 @@ def check(args):
         if best is None:
             print(f"model {model}: no chosen setting to check")
             continue
-        settings = [("reference", (1.0, 1.0))]
-        if best[:2] != (1.0, 1.0):
+        settings = [("reference", REFERENCE)]
+        if best[:2] != REFERENCE:
             settings.append(("chosen", best[:2]))
         for name, (kscale, dtscale) in settings:
             status |= sweep.main(sweep_argv(args, model, args.out / f"m{model}-{name}",
@@ -128,9 +129,11 @@ def summarise(out):
     for table in sorted(out.glob("*/results.tsv")):
         for row in sweep.read_results(table):
             key = (int(row["model"]), row["tau_ramp"], row["gc_kscale"], row["gc_dtscale"])
-            groups.setdefault(key, []).append((table.parent, row))
+            # a run found in two sweeps is one run (same input, same result): counted once
+            groups.setdefault(key, {}).setdefault(int(row["seed"]), (table.parent, row))
     entries = []
-    for (model, tau, kscale, dtscale), found in sorted(groups.items()):
+    for (model, tau, kscale, dtscale), by_seed in sorted(groups.items()):
+        found = list(by_seed.values())
         rows = [row for _, row in found]
         phi, phi_se = gc_analysis.mean_and_error(r["phi_settled"] for r in rows)
         shapes = [overlaps(run_folder(folder, r)) for folder, r in found]
@@ -146,7 +149,7 @@ def summarise(out):
             "overlap_max": max(s[1] for s in shapes),
             "wall_per_time": wall / (tau + rows[0]["hold"])})
     references = {(e["model"], e["tau_ramp"]): e for e in entries
-                  if (e["kscale"], e["dtscale"]) == (1.0, 1.0)}
+                  if (e["kscale"], e["dtscale"]) == REFERENCE}
     for entry in entries:
         reference = references.get((entry["model"], entry["tau_ramp"]))
         if reference is None:
@@ -178,11 +181,11 @@ def choose(entries, model):
     best = None
     for kscale, dtscale in settings:
         # the candidate at every ramp time; the settings on its path at those they were run at
-        path = [(k, d) for k, d in settings if kscale <= k <= 1.0 and d <= dtscale]
-        if kscale > 1.0 or len(at(kscale, dtscale)) != len(taus) or \
+        path = [(k, d) for k, d in settings if kscale <= k <= REFERENCE[0] and d <= dtscale]
+        if kscale > REFERENCE[0] or len(at(kscale, dtscale)) != len(taus) or \
                 not all(e["within"] for k, d in path for e in at(k, d)):
             continue
-        speedup = time_step(kscale, dtscale) / time_step(1.0, 1.0)
+        speedup = time_step(kscale, dtscale) / time_step(*REFERENCE)
         if best is None or speedup > best[2]:
             best = (kscale, dtscale, speedup)
     return best
@@ -200,7 +203,7 @@ def text(value):
 
 
 def condensed_table(entries):
-    """RST table for the doc: per model the time-step ladder at k_n = 1000, the stiffness
+    """RST table for the doc: per model the time-step ladder at the reference k_n, the stiffness
     ladder at the reference's steps per contact time and the chosen setting, with the
     errors at both ramp times (* = outside the tolerance; the reference row gives phi)."""
     taus = sorted({e["tau_ramp"] for e in entries})
@@ -209,7 +212,7 @@ def condensed_table(entries):
         own = {(e["kscale"], e["dtscale"], e["tau_ramp"]): e
                for e in entries if e["model"] == model}
         best = choose(entries, model)
-        settings = sorted({(k, d) for k, d, _ in own if k == 1.0 or d == 1.0
+        settings = sorted({(k, d) for k, d, _ in own if k == REFERENCE[0] or d == 1.0
                            or (best and (k, d) == best[:2])}, key=lambda s: (-s[0], s[1]))
         for kscale, dtscale in settings:
             first = next(own[(kscale, dtscale, tau)] for tau in taus
@@ -220,7 +223,7 @@ def condensed_table(entries):
                 e = own.get((kscale, dtscale, tau))
                 if e is None:
                     cells.append("")
-                elif (kscale, dtscale) == (1.0, 1.0):     # the reference: its own value
+                elif (kscale, dtscale) == REFERENCE:     # the reference: its own value
                     cells.append(f"phi = {e['phi']:.4f} +- {e['phi_se']:.4f}")
                 else:
                     cells.append(f"{e['error']:+.4f} +- {e['error_se']:.4f}"

@@ -6,18 +6,19 @@
 # gc_xgt, gc_mu, gc_kr, gc_gr, gc_mur, gc_fncrit, gc_twisting (gc_mu: sliding and
 # marshall twisting; gc_mur: rolling, default gc_mu; gc_fncrit: shifted or net;
 # gc_twisting: marshall or "sds K G MU").
-# Stiffness scale (doc/Speed_benchmarks.rst): k_n = 1000 gc_kscale; the other
+# Stiffness scale (doc/Speed_benchmarks.rst): k_n = 1000 gc_kscale, default 3
+# (k_n 3000, calibrated; 1 gives the k_n 1000 of before 16 Dec 2026); the other
 # stiffnesses and the damping scale as gc_kscale^(2/3) and the cohesion range
 # as gc_kscale^(-2/3), which keeps every contact's force law and damping ratio
 # at its characteristic load (F_c, or P_targ d^2 without cohesion) and only
 # makes it slower by gc_kscale^(-1/3); gc_dt, the suggested time step, is
 # 0.01 gc_dtscale gc_kscale^(-1/3).
 # gc_fast 1: keeps the reference: the stiffness and time-step study
-# (doc/Speed_benchmarks.rst) found no cheaper setting within 0.005 (dt 0.02:
-# +0.002 +- 0.002 at tau_ramp 100, -0.007 +- 0.003 at 1000; softer grains
-# settle 0.005 - 0.02 denser)
+# (doc/Speed_benchmarks.rst) found no cheaper setting within 0.005 (dt twice
+# the reference's: +0.001 and +0.000 at tau_ramp 100 and 1000, +0.006 +- 0.002
+# at 1e4; softer grains settle denser)
 variable        gc_fast  index 0
-variable        gc_kscale index 1.0
+variable        gc_kscale index 3.0
 variable        gc_dtscale index 1.0
 variable        gc_dt    index $(0.01*v_gc_dtscale/v_gc_kscale^(1.0/3.0):%.15g)
 variable        gc_kn    index $(1000.0*v_gc_kscale:%.15g)

@@ -137,18 +137,19 @@ class StiffnessChoiceTest(unittest.TestCase):
                 "within": abs(error) <= stiffness_dt.TOLERANCE}
 
     def test_a_soft_setting_behind_a_failing_one_is_not_chosen(self):
+        ref = stiffness_dt.REFERENCE[0]     # kscales below are relative to the reference's
         errors = {(1.0, 1.0): 0.0, (1.0, 2.0): 0.002, (1.0, 4.0): 0.03, (0.3, 1.0): 0.004,
                   (0.3, 2.0): 0.004, (0.1, 1.0): 0.02, (0.1, 2.0): 0.01, (0.03, 2.0): 0.001,
-                  (0.03, 1.0): 0.001}
-        entries = [self.entry(k, d, tau, e) for (k, d), e in errors.items() for tau in (100, 1000)]
+                  (0.03, 1.0): 0.001, (3.0, 1.0): 0.0}     # stiffer than the reference: never
+        entries = [self.entry(ref * k, d, tau, e) for (k, d), e in errors.items()
+                   for tau in (100, 1000)]
         kscale, dtscale, speedup = stiffness_dt.choose(entries, 4)
-        self.assertEqual((kscale, dtscale), (0.3, 2.0))
+        self.assertEqual((kscale / ref, dtscale), (0.3, 2.0))
         self.assertAlmostEqual(speedup, 2.0 / 0.3 ** (1.0 / 3.0))
         # failing at one ramp time is failing
-        entries[-1]["within"] = False
-        entries = [e for e in entries if (e["kscale"], e["dtscale"]) != (0.3, 2.0)
-                   or e["tau_ramp"] == 100] + [self.entry(0.3, 2.0, 1000, 0.009)]
-        self.assertEqual(stiffness_dt.choose(entries, 4)[:2], (1.0, 2.0))   # 2.0 beats 1.49
+        entries = [e for e in entries if (e["kscale"], e["dtscale"]) != (ref * 0.3, 2.0)
+                   or e["tau_ramp"] == 100] + [self.entry(ref * 0.3, 2.0, 1000, 0.009)]
+        self.assertEqual(stiffness_dt.choose(entries, 4)[:2], (ref, 2.0))   # 2.0 beats 1.49
 
     def test_contact_time(self):
         # k_eff = 1.5 (500 s)^(2/3) F^(1/3): the cohesive contact is faster, both slow down as s^(-1/3)
