@@ -139,6 +139,30 @@ inline double max_relative_difference(const std::vector<double> &a, const std::v
   return (scale > 0.0) ? diff / scale : diff;
 }
 
+// head-on collision of a contact against an independent (RK4) integration of
+// m_eff x'' = -k_n sqrt(R_eff) x^3/2 - eta_n0 m_eff sqrt(R_eff x) x'
+inline void reference_collision(double kn, double eta_n0, double v0, double reff, double meff,
+                                double &tcontact, double &restitution)
+{
+  const double h = 1e-7;
+  double x = 0.0, u = v0, t = 0.0;
+  auto accel = [&](double xx, double uu) {
+    if (xx <= 0.0) return 0.0;
+    return -kn * std::sqrt(reff) * std::pow(xx, 1.5) / meff - eta_n0 * std::sqrt(reff * xx) * uu;
+  };
+  do {
+    const double k1x = u, k1u = accel(x, u);
+    const double k2x = u + 0.5 * h * k1u, k2u = accel(x + 0.5 * h * k1x, u + 0.5 * h * k1u);
+    const double k3x = u + 0.5 * h * k2u, k3u = accel(x + 0.5 * h * k2x, u + 0.5 * h * k2u);
+    const double k4x = u + h * k3u, k4u = accel(x + h * k3x, u + h * k3u);
+    x += h / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    u += h / 6.0 * (k1u + 2 * k2u + 2 * k3u + k4u);
+    t += h;
+  } while (x > 0.0 || t < 10 * h);
+  tcontact = t;
+  restitution = -u / v0;
+}
+
 inline int comm_rank(MPI_Comm comm = MPI_COMM_WORLD)
 {
   int rank;

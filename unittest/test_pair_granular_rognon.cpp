@@ -234,30 +234,6 @@ TEST(SingleContact, SingleReportsTheLoopsForcesWithEveryFrictionTerm)
   }
 }
 
-// head-on binary collision against an independent integration of
-// m_eff x'' = -k_n sqrt(R_eff) x^3/2 - eta_n0 m_eff sqrt(R_eff x) x'
-static void reference_collision(double kn, double eta_n0, double v0, double &tcontact,
-                                double &restitution)
-{
-  const double reff = 0.25, h = 1e-7;
-  double x = 0.0, u = v0, t = 0.0;
-  auto accel = [&](double xx, double uu) {
-    if (xx <= 0.0) return 0.0;
-    return -kn * sqrt(reff) * pow(xx, 1.5) / 0.5 - eta_n0 * sqrt(reff * xx) * uu;
-  };
-  do {
-    const double k1x = u, k1u = accel(x, u);
-    const double k2x = u + 0.5 * h * k1u, k2u = accel(x + 0.5 * h * k1x, u + 0.5 * h * k1u);
-    const double k3x = u + 0.5 * h * k2u, k3u = accel(x + 0.5 * h * k2x, u + 0.5 * h * k2u);
-    const double k4x = u + h * k3u, k4u = accel(x + h * k3x, u + h * k3u);
-    x += h / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x);
-    u += h / 6.0 * (k1u + 2 * k2u + 2 * k3u + k4u);
-    t += h;
-  } while (x > 0.0 || t < 10 * h);
-  tcontact = t;
-  restitution = -u / v0;
-}
-
 TEST(SingleContact, HertzContactTimeAndRestitution)
 {
   const double kn = 1000.0, v0 = 0.1, dt = 2e-5;
@@ -287,7 +263,7 @@ TEST(SingleContact, HertzContactTimeAndRestitution)
     auto v = lmp.gather("v");
     const double restitution = (v[3] - v[0]) / v0;
     double tref, eref;
-    reference_collision(kn, eta_n0, v0, tref, eref);
+    GcTest::reference_collision(kn, eta_n0, v0, 0.25, 0.5, tref, eref);
     EXPECT_NEAR(restitution, eref, 2e-4) << "eta_n0 " << eta_n0;
     EXPECT_NEAR(contact_steps * dt, tref, 2 * 100 * dt) << "eta_n0 " << eta_n0;
     if (eta_n0 == 0.0) {

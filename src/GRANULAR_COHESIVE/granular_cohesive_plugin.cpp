@@ -11,6 +11,7 @@
 #include "fix_friction_rolling.h"
 #include "fix_friction_twisting.h"
 #include "fix_nph_sphere_ramp.h"
+#include "fix_wall_rognon.h"
 #include "pair_granular_rognon.h"
 
 using namespace LAMMPS_NS;
@@ -50,6 +51,8 @@ const StyleEntry package_styles[] = {
      &create_with_args<ComputeVoidsSubcell>},
     {"fix", "nph/sphere/ramp", "Nose-Hoover barostat for spheres, pressure ramped then held",
      nullptr, &create_with_args<FixNPHSphereRamp>},
+    {"fix", "wall/rognon", "Flat walls with the contact law of pair granular/rognon", nullptr,
+     &create_with_args<FixWallRognon>},
 };
 
 }    // namespace

@@ -1,0 +1,28 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   GRANULAR_COHESIVE package for LAMMPS
+
+   The contact-law keywords shared by pair_coeff of pair granular/rognon
+   and fix wall/rognon: kn, damp, cohesion, tangential, rolling, twisting.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_GRANULAR_COHESIVE_CONTACT_PARAM_H
+#define LMP_GRANULAR_COHESIVE_CONTACT_PARAM_H
+
+#include "contact_law.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+class LAMMPS;
+namespace GranularCohesive {
+
+  // reads the keywords from arg[iarg] up to the first word that is none of
+  // them and returns its index; kn and damp are required.  command names the
+  // command in error messages ("Pair_coeff granular/rognon").
+  int parse_contact_param(LAMMPS *lmp, const std::string &command, int narg, char **arg, int iarg,
+                          ContactParam &p);
+
+}    // namespace GranularCohesive
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,66 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   GRANULAR_COHESIVE package for LAMMPS
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(wall/rognon,FixWallRognon);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_WALL_ROGNON_H
+#define LMP_FIX_WALL_ROGNON_H
+
+#include "contact_law.h"
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixWallRognon : public Fix {
+ public:
+  FixWallRognon(class LAMMPS *, int, char **);
+  ~FixWallRognon() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+  void reset_dt() override;
+  double compute_vector(int) override;
+  double memory_usage() override;
+
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+
+ protected:
+  // every wall contact keeps one record: sliding (3), rolling (3), twisting (1)
+  static constexpr int HISTORY_SIZE = 7;
+
+  GranularCohesive::ContactParam param;    // with the friction fixes' terms after init()
+  GranularCohesive::ContactParam own;      // as given in the fix command
+  int axis;                                // 0, 1, 2: the planes are normal to x, y, z
+  double lo, hi;                           // plane positions; -/+infinity: no plane
+  int shifted;                             // 1: fncrit shifted, 0: net
+  int wiggle;                              // 1: planes oscillate along their normal
+  double amplitude, period, wiggle_origin;
+  double dt;
+  double **history;    // per-atom contact record
+  double wall_force[3], wall_force_all[3];
+  int force_flag;
+
+  double current_time() const;
+  void apply_friction_fixes();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,262 @@
+/* ----------------------------------------------------------------------
+   GRANULAR_COHESIVE: fix wall/rognon, the contact law of pair
+   granular/rognon against flat walls.  Runs on all ranks (ctest: 1, 2, 4).
+------------------------------------------------------------------------- */
+
+#include "lammps_test_util.h"
+
+#include "contact_kernels.h"
+#include "fix.h"
+#include "modify.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+using GcTest::Lammps;
+using GcTest::max_relative_difference;
+
+namespace {
+
+// one grain of diameter 1 (mass 1) with its centre at height z above a floor
+// at z = 0, not integrated unless the caller adds a fix
+std::string grain_above_floor(double z, const std::string &law, const std::string &options = "")
+{
+  return fmt::format("units lj\n"
+                     "atom_style sphere\n"
+                     "atom_modify map array\n"
+                     "boundary p p f\n"
+                     "comm_modify vel yes\n"
+                     "region box block 0 4 0 4 0 6\n"
+                     "create_box 1 box\n"
+                     "create_atoms 1 single 2 2 {}\n"
+                     "set type 1 diameter 1.0\n"
+                     "set type 1 density 1.909859317102744\n"
+                     "velocity all set 0 0 0\n"
+                     "timestep 0.001\n"
+                     "fix w all wall/rognon {} zplane 0 NULL {}\n",
+                     z, law, options);
+}
+
+const char COHESIVE[] = "kn 1000 damp 50 cohesion 0.01 0.01";
+
+// the test packing poured onto a floor under gravity
+std::string packing_on_floor(const std::string &law, const std::string &options = "")
+{
+  return GcTest::packing() +
+      "change_box all z final -1 9 boundary p p f\n"
+      "pair_style granular/rognon\n"
+      "pair_coeff * * kn 1000 damp 50 cohesion 0.01 0.01 tangential 285.7 0.5 0.5\n"
+      "fix roll all friction/rolling 285.7 0.5 0.5\n"
+      "fix twist all friction/twisting marshall\n"
+      "fix w all wall/rognon " +
+      law + " zplane -1 9 " + options + "\n" +
+      "fix g all gravity 1.0 vector 0 0 -1\n"
+      "fix 1 all nve/sphere\n";
+}
+
+const char FLOOR_LAW[] = "kn 1000 damp 50 cohesion 0.01 0.01 tangential 285.7 0.5 0.5";
+
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   the normal law against the wall: R_eff = R, m_eff = m
+------------------------------------------------------------------------- */
+
+TEST(WallContact, NormalForceFollowsTheRognonLawWithREffR)
+{
+  const double kn = 1000.0, fc = 0.01, range = 0.01, reff = 0.5;
+  for (double delta : {-0.015, -0.01, -0.004, 0.0, 0.002, 0.01}) {
+    Lammps lmp;
+    lmp.commands(grain_above_floor(0.5 - delta, COHESIVE));
+    lmp.commands("run 0 post no");
+    double expected = 0.0;
+    if (delta > 0.0)
+      expected = kn * std::sqrt(reff * delta) * delta - fc;
+    else if (delta > -range)
+      expected = -fc * (1.0 + delta / range);
+    EXPECT_NEAR(lmp.gather("f")[2], expected, 1e-14) << "delta " << delta;
+    auto *wall = lmp->modify->get_fix_by_id("w");
+    EXPECT_NEAR(wall->compute_vector(2), -expected, 1e-14) << "delta " << delta;
+  }
+}
+
+TEST(WallContact, RestsAtTheZeroLoadOverlapAndPullsOffWithFc)
+{
+  const double delta_eq =
+      LAMMPS_NS::GranularCohesive::rognon_equilibrium_overlap(1000.0, 0.5, 0.01);
+  {
+    Lammps lmp;
+    lmp.commands(grain_above_floor(0.5 - delta_eq, COHESIVE));
+    lmp.commands("run 0 post no");
+    EXPECT_NEAR(lmp.gather("f")[2], 0.0, 1e-15);
+  }
+  double fmin = 0.0;
+  for (int k = -40; k <= 40; k++) {
+    Lammps lmp;
+    lmp.commands(grain_above_floor(0.5 + 0.0004 * k, COHESIVE));
+    lmp.commands("run 0 post no");
+    fmin = std::min(fmin, lmp.gather("f")[2]);
+  }
+  EXPECT_NEAR(fmin, -0.01, 1e-15);
+}
+
+TEST(WallContact, RestitutionAgainstTheWallIsThatOfAGrainOfInfiniteMass)
+{
+  const double kn = 1000.0, v0 = 0.1, dt = 2e-5;
+  for (double eta_n0 : {0.0, 50.0, 200.0}) {
+    Lammps lmp;
+    lmp.commands(grain_above_floor(0.5005, fmt::format("kn {} damp {}", kn, eta_n0)));
+    lmp.commands(fmt::format("timestep {}\nset atom 1 vz {}\nfix 1 all nve/sphere\n"
+                             "run 40000 post no",
+                             dt, -v0));
+    double tref, eref;
+    GcTest::reference_collision(kn, eta_n0, v0, 0.5, 1.0, tref, eref);
+    const double restitution = lmp.gather("v")[2] / v0;
+    EXPECT_NEAR(restitution, eref, 2e-4) << "eta_n0 " << eta_n0;
+    EXPECT_GT(lmp.gather("x")[2], 0.5);    // it has left the wall
+  }
+}
+
+TEST(WallContact, SlidingSpringGrowsThenSaturatesWithTheArmOfThePair)
+{
+  const double kn = 1000.0, eta_n0 = 50.0, fc = 0.05, kt = 285.7, xgt = 0.5, mus = 0.5;
+  const double delta = 0.01, reff = 0.5, meff = 1.0, vt = 0.2, dt = 0.001;
+  Lammps lmp;
+  lmp.commands(grain_above_floor(0.5 - delta,
+                                 fmt::format("kn {} damp {} cohesion {} 0.01 tangential {} {} {}",
+                                             kn, eta_n0, fc, kt, xgt, mus)));
+  lmp.commands(fmt::format("set atom 1 vy {}", vt));
+  const double a = std::sqrt(reff * delta);
+  const double fn0 = std::fabs(kn * a * delta - fc);    // fncrit net
+  const double eta_t = xgt * eta_n0 * meff * a;
+  bool saturated = false;
+  for (int nstep = 1; nstep <= 200; nstep++) {
+    lmp.commands("run 1 post no");
+    const double trial = (kt * nstep * dt + eta_t) * vt;
+    const double expected = std::min(trial, mus * fn0);
+    const auto f = lmp.gather("f");
+    const auto t = lmp.gather("torque");
+    ASSERT_NEAR(f[1], -expected, 1e-12) << "step " << nstep;
+    // T = -(R - delta/2) n x F_t with n = +z and F_t = -expected y
+    ASSERT_NEAR(t[0], -(0.5 - 0.5 * delta) * expected, 1e-12) << "step " << nstep;
+    if (trial > mus * fn0) saturated = true;
+  }
+  EXPECT_TRUE(saturated);
+}
+
+TEST(WallContact, FrictionFixesGiveTheWallTheirTermsUnlessItHasItsOwn)
+{
+  // a spinning grain on the floor: rolling and twisting torques
+  auto torque_of = [](const std::string &wall, const std::string &fixes) {
+    Lammps lmp;
+    lmp.commands(grain_above_floor(0.49, wall));
+    lmp.commands("pair_style granular/rognon\npair_coeff * * kn 1000 damp 5\n" + fixes +
+                 "set atom 1 omega 0.3 0.0 0.4\nrun 10 post no");
+    return lmp.gather("torque");
+  };
+  const std::string law = "kn 1000 damp 50 tangential 285.7 0.5 0.5";
+  const auto from_fixes = torque_of(law,
+                                    "fix r all friction/rolling 100 0.5 0.5\n"
+                                    "fix t all friction/twisting sds 1.0 0.01 0.1\n");
+  const auto own = torque_of(law + " rolling 100 0.5 0.5 twisting sds 1.0 0.01 0.1", "");
+  const auto without = torque_of(law, "");
+  EXPECT_EQ(max_relative_difference(own, from_fixes), 0.0);
+  EXPECT_GT(max_relative_difference(without, own), 1e-3);
+  const auto own_wins = torque_of(law + " rolling 100 0.5 0.5 twisting sds 1.0 0.01 0.1",
+                                  "fix r all friction/rolling 5 0.1 0.1\n");
+  EXPECT_EQ(max_relative_difference(own, own_wins), 0.0);
+}
+
+TEST(WallContact, WiggleMovesThePlaneAsACosine)
+{
+  // a grain resting on the floor rises with it: A (1 - cos(2 pi t / P))
+  Lammps lmp;
+  const double amplitude = 0.05, period = 2.0;
+  lmp.commands(grain_above_floor(0.5, COHESIVE, fmt::format("wiggle {} {}", amplitude, period)));
+  lmp.commands("fix 1 all nve/sphere\nfix g all gravity 1.0 vector 0 0 -1\nrun 500 post no");
+  const double t = 0.5;    // 500 steps of 0.001
+  const double floor = amplitude * (1.0 - std::cos(2.0 * M_PI * t / period));
+  EXPECT_NEAR(lmp.gather("x")[2] - 0.5, floor, 0.01);
+  EXPECT_GT(lmp.gather("x")[2] - 0.5, 0.5 * floor);
+}
+
+/* ----------------------------------------------------------------------
+   a packing on a floor: ranks, restarts
+------------------------------------------------------------------------- */
+
+TEST(WallParallel, AllRanksAgreeWithOneRank)
+{
+  const std::string input = packing_on_floor(FLOOR_LAW) + "run 2000 post no";
+  const auto serial = GcTest::run_state(GcTest::one_rank(), input);
+  const auto all = GcTest::run_state(MPI_COMM_WORLD, input);
+  EXPECT_LE(max_relative_difference(serial.x, all.x), 1e-10);
+  EXPECT_LE(max_relative_difference(serial.torque, all.torque), 1e-6);
+}
+
+TEST(WallRestart, ContinuationKeepsTheWallSprings)
+{
+  const std::string file = fmt::format("wall_np{}.restart", GcTest::comm_size());
+  const std::string wiggle = "wiggle 0.02 1.5";
+  const auto uninterrupted =
+      GcTest::run_state(MPI_COMM_WORLD,
+                        packing_on_floor(FLOOR_LAW, wiggle) + "run 2000 post no\nwrite_restart " +
+                            file + "\nrun 1000 post no");
+  const auto continued =
+      GcTest::run_state(MPI_COMM_WORLD,
+                        "read_restart " + file +
+                            "\ncomm_modify vel yes\npair_style granular/rognon\n"
+                            "pair_coeff * * kn 1000 damp 50 cohesion 0.01 0.01 tangential 285.7 "
+                            "0.5 0.5\nfix roll all friction/rolling 285.7 0.5 0.5\n"
+                            "fix twist all friction/twisting marshall\n"
+                            "fix w all wall/rognon " +
+                            FLOOR_LAW + " zplane -1 9 " + wiggle +
+                            "\nfix g all gravity 1.0 vector 0 0 -1\n"
+                            "fix 1 all nve/sphere\nrun 1000 post no");
+  EXPECT_LE(max_relative_difference(uninterrupted.x, continued.x), 1e-13);
+  EXPECT_LE(max_relative_difference(uninterrupted.torque, continued.torque), 1e-10);
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (GcTest::comm_rank() == 0) std::remove(file.c_str());
+}
+
+/* ---------------------------------------------------------------------- */
+
+TEST(WallBadInput, ErrorsNameTheOffendingWord)
+{
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"fix w all wall/rognon damp 5 zplane 0 NULL", "requires keyword kn"},
+      {"fix w all wall/rognon kn 1000 damp 5", "requires a wall"},
+      {"fix w all wall/rognon kn 1000 damp 5 cplane 0 1", "cplane"},
+      {"fix w all wall/rognon kn 1000 damp 5 zplane 0", "zplane"},
+      {"fix w all wall/rognon kn 1000 damp 5 zplane NULL NULL", "at least one plane"},
+      {"fix w all wall/rognon kn 1000 damp 5 zplane 2 1", "LO < HI"},
+      {"fix w all wall/rognon kn 1000 damp 5 xplane 0 1", "non-periodic x dimension"},
+      {"fix w all wall/rognon kn 1000 damp -5 zplane 0 NULL", "damp"},
+      {"fix w all wall/rognon kn 1000 damp 5 zplane 0 NULL fncrit maybe", "maybe"},
+      {"fix w all wall/rognon kn 1000 damp 5 zplane 0 NULL wiggle 0.1 0", "period"},
+      {"fix w all wall/rognon kn 1000 damp 5 zplane 0 NULL bogus 1", "bogus"},
+      {"fix w all wall/rognon kn 1000 damp 5 twisting marshall zplane 0 NULL",
+       "give tangential as well"},
+      {"fix t all friction/twisting marshall\nfix w all wall/rognon kn 1000 damp 5 zplane 0 "
+       "NULL\npair_style granular/rognon\npair_coeff * * kn 1000 damp 5 tangential 1 0.5 "
+       "0.5\nrun 0 post no",
+       "needs the tangential term"},
+  };
+  for (const auto &[command, expected] : cases) {
+    Lammps lmp;
+    lmp.commands(grain_above_floor(3.0, COHESIVE));
+    lmp.commands("unfix w");
+    const std::string message = lmp.error_of(command);
+    EXPECT_NE(message.find(expected), std::string::npos)
+        << "command: " << command << "\nmessage: " << message;
+  }
+  // a centre at or behind the plane
+  Lammps lmp(GcTest::one_rank());
+  lmp.commands(grain_above_floor(3.0, COHESIVE));
+  lmp.commands("set atom 1 z 0.0");
+  const std::string message = lmp.error_of("run 0 post no");
+  EXPECT_NE(message.find("atom 1 has its centre at or beyond the wall"), std::string::npos)
+      << message;
+}
