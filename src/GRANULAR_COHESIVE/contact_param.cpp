@@ -5,6 +5,8 @@
 #include "contact_param.h"
 
 #include "error.h"
+#include "fix_friction_rolling.h"
+#include "fix_friction_twisting.h"
 #include "lammps.h"
 #include "utils.h"
 
@@ -90,4 +92,22 @@ int GranularCohesive::parse_contact_param(LAMMPS *lmp, const std::string &comman
                "tangential as well, or use twisting sds",
                command);
   return iarg;
+}
+
+void GranularCohesive::apply_friction_fixes(ContactParam &p, const FixFrictionRolling *rolling,
+                                            const FixFrictionTwisting *twisting)
+{
+  if (p.rolling != TERM_COEFF) {
+    p.rolling = rolling ? TERM_FIX : TERM_NONE;
+    p.k_roll = rolling ? rolling->k_roll : 0.0;
+    p.gamma_roll = rolling ? rolling->gamma_roll : 0.0;
+    p.mu_roll = rolling ? rolling->mu_roll : 0.0;
+  }
+  if (p.twisting != TERM_COEFF) {
+    p.twisting = twisting ? TERM_FIX : TERM_NONE;
+    p.twist_marshall = (twisting && twisting->marshall) ? 1 : 0;
+    p.k_twist = twisting ? twisting->k_twist : 0.0;
+    p.gamma_twist = twisting ? twisting->gamma_twist : 0.0;
+    p.mu_twist = twisting ? twisting->mu_twist : 0.0;
+  }
 }

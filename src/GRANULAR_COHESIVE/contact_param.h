@@ -14,6 +14,8 @@
 
 namespace LAMMPS_NS {
 class LAMMPS;
+class FixFrictionRolling;
+class FixFrictionTwisting;
 namespace GranularCohesive {
 
   // reads the keywords from arg[iarg] up to the first word that is none of
@@ -21,6 +23,11 @@ namespace GranularCohesive {
   // command in error messages ("Pair_coeff granular/rognon").
   int parse_contact_param(LAMMPS *lmp, const std::string &command, int narg, char **arg, int iarg,
                           ContactParam &p);
+
+  // the fixes' rolling and twisting terms (nullptr: no such fix) for a
+  // parameter set without terms of its own
+  void apply_friction_fixes(ContactParam &p, const FixFrictionRolling *rolling,
+                            const FixFrictionTwisting *twisting);
 
 }    // namespace GranularCohesive
 }    // namespace LAMMPS_NS

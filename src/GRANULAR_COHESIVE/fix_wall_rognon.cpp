@@ -151,26 +151,16 @@ void FixWallRognon::apply_friction_fixes()
   param.fn0_shift = shifted ? 2.0 * param.fc : 0.0;
   auto rolling = modify->get_fix_by_style("^friction/rolling$");
   auto twisting = modify->get_fix_by_style("^friction/twisting$");
-  if (!own.rolling && !rolling.empty()) {
-    const auto *fix = dynamic_cast<FixFrictionRolling *>(rolling.front());
-    param.rolling = TERM_FIX;
-    param.k_roll = fix->k_roll;
-    param.gamma_roll = fix->gamma_roll;
-    param.mu_roll = fix->mu_roll;
-  }
-  if (!own.twisting && !twisting.empty()) {
-    const auto *fix = dynamic_cast<FixFrictionTwisting *>(twisting.front());
-    if (fix->marshall && !param.tangential)
-      error->all(FLERR,
-                 "Fix wall/rognon {} takes fix friction/twisting marshall, which needs the "
-                 "tangential term: give the wall tangential coefficients or its own twisting",
-                 id);
-    param.twisting = TERM_FIX;
-    param.twist_marshall = fix->marshall ? 1 : 0;
-    param.k_twist = fix->k_twist;
-    param.gamma_twist = fix->gamma_twist;
-    param.mu_twist = fix->mu_twist;
-  }
+  const auto *fix_rolling = rolling.empty() ? nullptr
+                                            : dynamic_cast<FixFrictionRolling *>(rolling.front());
+  const auto *fix_twisting =
+      twisting.empty() ? nullptr : dynamic_cast<FixFrictionTwisting *>(twisting.front());
+  if (fix_twisting && fix_twisting->marshall && !own.twisting && !own.tangential)
+    error->all(FLERR,
+               "Fix wall/rognon {} takes fix friction/twisting marshall, which needs the "
+               "tangential term: give the wall tangential coefficients or its own twisting",
+               id);
+  GranularCohesive::apply_friction_fixes(param, fix_rolling, fix_twisting);
 }
 
 /* ---------------------------------------------------------------------- */

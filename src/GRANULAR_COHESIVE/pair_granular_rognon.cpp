@@ -292,20 +292,7 @@ void PairGranularRognon::apply_friction_fixes()
   for (int i = 1; i <= n; i++) {
     for (int j = i; j <= n; j++) {
       if (!setflag[i][j]) continue;
-      Param &p = param[i][j];
-      if (p.rolling != TERM_COEFF) {
-        p.rolling = fix_rolling ? TERM_FIX : TERM_NONE;
-        p.k_roll = fix_rolling ? fix_rolling->k_roll : 0.0;
-        p.gamma_roll = fix_rolling ? fix_rolling->gamma_roll : 0.0;
-        p.mu_roll = fix_rolling ? fix_rolling->mu_roll : 0.0;
-      }
-      if (p.twisting != TERM_COEFF) {
-        p.twisting = fix_twisting ? TERM_FIX : TERM_NONE;
-        p.twist_marshall = (fix_twisting && fix_twisting->marshall) ? 1 : 0;
-        p.k_twist = fix_twisting ? fix_twisting->k_twist : 0.0;
-        p.gamma_twist = fix_twisting ? fix_twisting->gamma_twist : 0.0;
-        p.mu_twist = fix_twisting ? fix_twisting->mu_twist : 0.0;
-      }
+      GranularCohesive::apply_friction_fixes(param[i][j], fix_rolling, fix_twisting);
     }
   }
   if (fix_rolling) any_rolling = 1;
