@@ -21,4 +21,7 @@ variable        gc_kn    index $(1000.0*v_gc_kscale:%.15g)
 variable        gc_damp  index $(5.0*v_gc_kscale^(2.0/3.0):%.15g)
 
 pair_style      granular/rognon
-pair_coeff      * * kn ${gc_kn} damp ${gc_damp}
+# the contact law in pair_coeff syntax, also for walls:
+#   fix floor all wall/rognon ${gc_law} zplane 0 NULL
+variable        gc_law string "kn ${gc_kn} damp ${gc_damp}"
+pair_coeff      * * ${gc_law}

@@ -22,4 +22,7 @@ variable        gc_Fc    index 0.3
 variable        gc_D     index $(0.01/v_gc_kscale^(2.0/3.0):%.15g)
 
 pair_style      granular/rognon
-pair_coeff      * * kn ${gc_kn} damp ${gc_damp} cohesion ${gc_Fc} ${gc_D}
+# the contact law in pair_coeff syntax, also for walls:
+#   fix floor all wall/rognon ${gc_law} zplane 0 NULL
+variable        gc_law string "kn ${gc_kn} damp ${gc_damp} cohesion ${gc_Fc} ${gc_D}"
+pair_coeff      * * ${gc_law}

@@ -35,7 +35,9 @@ variable        gc_fncrit index net
 variable        gc_twisting index marshall
 
 pair_style      granular/rognon fncrit ${gc_fncrit}
-pair_coeff      * * kn ${gc_kn} damp ${gc_damp} cohesion ${gc_Fc} ${gc_D} &
-                tangential ${gc_kt} ${gc_xgt} ${gc_mu}
+# the contact law in pair_coeff syntax, also for walls:
+#   fix floor all wall/rognon ${gc_law} zplane 0 NULL
+variable        gc_law string "kn ${gc_kn} damp ${gc_damp} cohesion ${gc_Fc} ${gc_D} tangential ${gc_kt} ${gc_xgt} ${gc_mu}"
+pair_coeff      * * ${gc_law}
 fix             gc_roll all friction/rolling ${gc_kr} ${gc_gr} ${gc_mur}
 fix             gc_twist all friction/twisting ${gc_twisting}

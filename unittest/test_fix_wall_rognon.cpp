@@ -124,27 +124,33 @@ TEST(WallContact, SlidingSpringGrowsThenSaturatesWithTheArmOfThePair)
 {
   const double kn = 1000.0, eta_n0 = 50.0, fc = 0.05, kt = 285.7, xgt = 0.5, mus = 0.5;
   const double delta = 0.01, reff = 0.5, meff = 1.0, vt = 0.2, dt = 0.001;
-  Lammps lmp;
-  lmp.commands(grain_above_floor(0.5 - delta,
-                                 fmt::format("kn {} damp {} cohesion {} 0.01 tangential {} {} {}",
-                                             kn, eta_n0, fc, kt, xgt, mus)));
-  lmp.commands(fmt::format("set atom 1 vy {}", vt));
-  const double a = std::sqrt(reff * delta);
-  const double fn0 = std::fabs(kn * a * delta - fc);    // fncrit net
-  const double eta_t = xgt * eta_n0 * meff * a;
-  bool saturated = false;
-  for (int nstep = 1; nstep <= 200; nstep++) {
-    lmp.commands("run 1 post no");
-    const double trial = (kt * nstep * dt + eta_t) * vt;
-    const double expected = std::min(trial, mus * fn0);
-    const auto f = lmp.gather("f");
-    const auto t = lmp.gather("torque");
-    ASSERT_NEAR(f[1], -expected, 1e-12) << "step " << nstep;
-    // T = -(R - delta/2) n x F_t with n = +z and F_t = -expected y
-    ASSERT_NEAR(t[0], -(0.5 - 0.5 * delta) * expected, 1e-12) << "step " << nstep;
-    if (trial > mus * fn0) saturated = true;
+  // the wall's critical force follows the pair style's fncrit unless given
+  for (const char *mode : {"net", "shifted"}) {
+    Lammps lmp;
+    lmp.commands(grain_above_floor(0.5 - delta,
+                                   fmt::format("kn {} damp {} cohesion {} 0.01 tangential {} {} {}",
+                                               kn, eta_n0, fc, kt, xgt, mus)));
+    lmp.commands(fmt::format("pair_style granular/rognon fncrit {}\npair_coeff * * kn 1000 damp "
+                             "5\nset atom 1 vy {}",
+                             mode, vt));
+    const double a = std::sqrt(reff * delta);
+    const double fne = kn * a * delta - fc;
+    const double fn0 = std::string(mode) == "shifted" ? std::fabs(fne + 2.0 * fc) : std::fabs(fne);
+    const double eta_t = xgt * eta_n0 * meff * a;
+    bool saturated = false;
+    for (int nstep = 1; nstep <= 200; nstep++) {
+      lmp.commands("run 1 post no");
+      const double trial = (kt * nstep * dt + eta_t) * vt;
+      const double expected = std::min(trial, mus * fn0);
+      const auto f = lmp.gather("f");
+      const auto t = lmp.gather("torque");
+      ASSERT_NEAR(f[1], -expected, 1e-12) << mode << " step " << nstep;
+      // T = -(R - delta/2) n x F_t with n = +z and F_t = -expected y
+      ASSERT_NEAR(t[0], -(0.5 - 0.5 * delta) * expected, 1e-12) << mode << " step " << nstep;
+      if (trial > mus * fn0) saturated = true;
+    }
+    EXPECT_TRUE(saturated) << mode;
   }
-  EXPECT_TRUE(saturated);
 }
 
 TEST(WallContact, FrictionFixesGiveTheWallTheirTermsUnlessItHasItsOwn)

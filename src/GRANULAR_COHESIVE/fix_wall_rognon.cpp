@@ -16,9 +16,11 @@
 #include "error.h"
 #include "fix_friction_rolling.h"
 #include "fix_friction_twisting.h"
+#include "force.h"
 #include "math_const.h"
 #include "memory.h"
 #include "modify.h"
+#include "pair_granular_rognon.h"
 #include "update.h"
 
 #include <cmath>
@@ -39,7 +41,7 @@ static constexpr double INF = std::numeric_limits<double>::infinity();
 ------------------------------------------------------------------------- */
 
 FixWallRognon::FixWallRognon(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), axis(0), lo(-INF), hi(INF), shifted(0), wiggle(0), amplitude(0.0),
+    Fix(lmp, narg, arg), axis(0), lo(-INF), hi(INF), shifted(-1), wiggle(0), amplitude(0.0),
     period(0.0), wiggle_origin(0.0), history(nullptr), force_flag(0)
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
@@ -147,8 +149,15 @@ void FixWallRognon::init()
 
 void FixWallRognon::apply_friction_fixes()
 {
+  // without the keyword, the critical force rule of the pair style (net without it)
+  bool shift = (shifted == 1);
+  if (shifted < 0) {
+    const auto *pair =
+        dynamic_cast<PairGranularRognon *>(force->pair_match("granular/rognon", 1, 0));
+    shift = pair && pair->fncrit_shifted();
+  }
   param = own;
-  param.fn0_shift = shifted ? 2.0 * param.fc : 0.0;
+  param.fn0_shift = shift ? 2.0 * param.fc : 0.0;
   auto rolling = modify->get_fix_by_style("^friction/rolling$");
   auto twisting = modify->get_fix_by_style("^friction/twisting$");
   const auto *fix_rolling = rolling.empty() ? nullptr

@@ -48,8 +48,8 @@ class FixWallRognon : public Fix {
   GranularCohesive::ContactParam own;      // as given in the fix command
   int axis;                                // 0, 1, 2: the planes are normal to x, y, z
   double lo, hi;                           // plane positions; -/+infinity: no plane
-  int shifted;                             // 1: fncrit shifted, 0: net
-  int wiggle;                              // 1: planes oscillate along their normal
+  int shifted;    // fncrit: 1 shifted, 0 net, -1 (default) that of pair granular/rognon
+  int wiggle;     // 1: planes oscillate along their normal
   double amplitude, period, wiggle_origin;
   double dt;
   double **history;    // per-atom contact record

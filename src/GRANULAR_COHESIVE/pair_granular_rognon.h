@@ -41,6 +41,8 @@ class PairGranularRognon : public Pair {
   void transfer_history(double *, double *, int, int) override;
 
   using Param = GranularCohesive::ContactParam;
+  // the Coulomb limits use |F_n + 2 F_c| (fncrit shifted) rather than |F_n|
+  bool fncrit_shifted() const { return fncrit_mode == FNCRIT_SHIFTED; }
 
  protected:
   enum { FNCRIT_SHIFTED, FNCRIT_NET };
