@@ -208,7 +208,8 @@ def settling_law(tau, phi_inf, amplitude, b, tau_slow):
 
 
 def fit_settling(tau, phi, phi_inf=None, sigma=None):
-    """Fit the settling law to phi_settled(tau_ramp).
+    """Fit the settling law to phi_settled(tau_ramp), or to phi(taps) (Knight's
+    law for tapping, the same form with A < 0: phi rises towards phi_inf).
 
     phi_inf=None fits it too; a number holds it fixed (the paper: 0.135).
     sigma: standard errors of phi (then the uncertainties are absolute;
@@ -231,11 +232,16 @@ def fit_settling(tau, phi, phi_inf=None, sigma=None):
         a, b, log_slow = p[-3:]
         return settling_law(t, inf, a, b, 10.0**log_slow)
 
-    start = [max(phi.max() - (phi.min() - 0.05 if free_inf else phi_inf), 1e-3),
-             0.1, math.log10(np.median(tau))]
-    lower, upper = [0.0, 0.0, -3.0], [2.0, 1e3, 12.0]
+    # falling data (settling) start from A > 0 above phi_inf, rising data (tapping) below it
+    rising = phi[np.argmax(tau)] > phi[np.argmin(tau)]
+    inf_start = (min(phi.max() + 0.01, 1.0) if rising else max(phi.min() - 0.05, 0.0)) \
+        if free_inf else phi_inf
+    amplitude = phi[np.argmin(tau)] - inf_start
+    start = [amplitude if abs(amplitude) > 1e-3 else math.copysign(1e-3, amplitude),
+             0.1, math.log10(max(np.median(tau), 1e-3))]
+    lower, upper = [-2.0 if rising else 0.0, 0.0, -3.0], [0.0 if rising else 2.0, 1e3, 12.0]
     if free_inf:
-        start = [max(phi.min() - 0.05, 0.0)] + start
+        start = [inf_start] + start
         lower, upper = [0.0] + lower, [1.0] + upper
     params, cov = curve_fit(law, tau, phi, p0=start, bounds=(lower, upper), sigma=sigma,
                             absolute_sigma=sigma is not None, maxfev=20000)

@@ -10,6 +10,10 @@
       phi_inf + A / (1 + B ln(1 + tau / tau_slow)), phi_inf = 0.135 and free;
       fig2_voids_phi.png: f_v and N_dv against phi during settling;
       fig3_voids.png: the structural voids of the slowest model-4 run.
+  tools/plots.py taps tap.dat [tap2.dat ...] [--out DIR]
+      taps.png and taps_fit.txt: phi against the number of taps (the tables
+      of examples/pouring/in.tap) with Knight's law phi_f - D / (1 + B ln(1 +
+      n / tau)), the form of Nan and Hoy's Eq. 1, fitted to each table.
 """
 
 import argparse
@@ -218,6 +222,39 @@ def plot_sweep(folder, out):
             plot_voids(grid, out / "fig3_voids.png")
 
 
+def read_taps(path):
+    """(taps, phi) of an in.tap table: tap number, time, phi per line."""
+    data = np.loadtxt(path, comments="#", ndmin=2)
+    return data[:, 0], data[:, 2]
+
+
+def plot_taps(paths, out):
+    figure, axis = plt.subplots(figsize=(6.4, 4.8))
+    lines = []
+    for path in paths:
+        taps, phi = read_taps(path)
+        axis.plot(np.maximum(taps, 0.5), phi, "o", ms=4, label=path.stem)
+        try:
+            fit = gc_analysis.fit_settling(taps, phi)
+        except (ValueError, RuntimeError) as failure:
+            lines.append(f"{path.stem}: no fit ({failure})")
+            continue
+        n = np.geomspace(0.5, taps.max(), 200)
+        axis.plot(n, gc_analysis.settling_law(n, fit["phi_inf"], fit["A"], fit["B"],
+                                              fit["tau_slow"]), "-", lw=1, color="grey")
+        lines.append(fit_report(f"{path.stem} (phi_f = phi_inf, Delta = -A, tau = tau_slow)",
+                                fit))
+    axis.set_xscale("log")
+    axis.set_xlabel("taps (0 plotted at 0.5)")
+    axis.set_ylabel("phi of the bed")
+    axis.legend(fontsize="small")
+    figure.tight_layout()
+    figure.savefig(out / "taps.png", dpi=110)
+    plt.close(figure)
+    (out / "taps_fit.txt").write_text("\n".join(lines) + "\n", encoding="utf-8")
+    print("\n".join(lines))
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -231,6 +268,9 @@ def main(argv=None):
                                "model<M>_tau<T>_seed<S>/settle.dat")
     many.add_argument("folder", type=pathlib.Path)
     many.add_argument("--out", type=pathlib.Path)
+    tapping = commands.add_parser("taps", help="phi against taps (examples/pouring/in.tap)")
+    tapping.add_argument("tables", type=pathlib.Path, nargs="+")
+    tapping.add_argument("--out", type=pathlib.Path, default=pathlib.Path("."))
     args = parser.parse_args(argv)
     if args.command == "run":
         args.out.mkdir(parents=True, exist_ok=True)
@@ -239,6 +279,10 @@ def main(argv=None):
         if args.grid:
             plot_voids(args.grid, args.out / "voids.png", args.threshold)
             written.append("voids.png")
+    elif args.command == "taps":
+        args.out.mkdir(parents=True, exist_ok=True)
+        plot_taps(args.tables, args.out)
+        written = ["taps.png", "taps_fit.txt"]
     else:
         args.out = args.out or args.folder
         args.out.mkdir(parents=True, exist_ok=True)

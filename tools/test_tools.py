@@ -84,6 +84,22 @@ class FitTest(unittest.TestCase):
                         4 * fit["log10_tau_slow_err"])
         self.assertLess(fit["rms"], 3 * noise)
 
+    def test_tapping_law_rises_and_is_recovered(self):
+        # Knight's law: phi rises to phi_f = 0.62 by Delta = 0.04 (A = -0.04)
+        taps = np.arange(0.0, 200.0)
+        phi = gc_analysis.settling_law(taps, 0.62, -0.04, 0.5, 3.0)
+        fit = gc_analysis.fit_settling(taps, phi)
+        self.assertAlmostEqual(fit["phi_inf"], 0.62, delta=1e-4)
+        self.assertAlmostEqual(fit["A"], -0.04, delta=1e-4)
+        self.assertAlmostEqual(fit["B"], 0.5, delta=1e-3)
+        self.assertAlmostEqual(fit["tau_slow"], 3.0, delta=1e-2)
+        with tempfile.TemporaryDirectory() as folder:
+            table = pathlib.Path(folder) / "tap.dat"
+            np.savetxt(table, np.column_stack([taps, 10.0 * taps, phi]))
+            self.assertEqual(plots.main(["taps", str(table), "--out", folder]), 0)
+            self.assertGreater((pathlib.Path(folder) / "taps.png").stat().st_size, 5000)
+            self.assertIn("phi_inf = 0.6200", (pathlib.Path(folder) / "taps_fit.txt").read_text())
+
     def test_too_few_points_is_an_error(self):
         with self.assertRaisesRegex(ValueError, "at least 4 points"):
             gc_analysis.fit_settling([1e2, 1e3, 1e4], [0.4, 0.39, 0.38])

@@ -158,6 +158,18 @@ set_tests_properties(Example:settling_restart_np${np} PROPERTIES FIXTURES_SETUP 
 set_tests_properties(Example:settling_resume_np${np} PROPERTIES FIXTURES_REQUIRED settle_restart
   ENVIRONMENT "${GC_TEST_ENVIRONMENT}" PROCESSORS ${np} FAIL_REGULAR_EXPRESSION "ERROR"
   PASS_REGULAR_EXPRESSION "read_restart.*\n(.*\n)*settled: model 4 n 300 tau_ramp 30 phi = 0[.][1-7]")
+# a short pour into a small box, then two taps of the bed it wrote
+add_example_test(pouring ${np} ${GC_EXAMPLES}/pouring/in.pour
+  "bed: model 4 n 60 phi = 0[.][0-9]" -var potentials ${PROJECT_SOURCE_DIR}/potentials -var n 60
+  -var side 5 -var tsettle 20 -var nthermo 1000)
+add_test(NAME Example:tapping_np${np}
+  COMMAND ${launch} ${LAMMPS_BINARY_DIR}/lmp -in ${GC_EXAMPLES}/pouring/in.tap -log none
+    -var potentials ${PROJECT_SOURCE_DIR}/potentials -var bed pour.data -var ntaps 2 -var relax 20
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/examples/pouring_np${np})
+set_tests_properties(Example:pouring_np${np} PROPERTIES FIXTURES_SETUP poured_bed)
+set_tests_properties(Example:tapping_np${np} PROPERTIES FIXTURES_REQUIRED poured_bed
+  ENVIRONMENT "${GC_TEST_ENVIRONMENT}" PROCESSORS ${np} FAIL_REGULAR_EXPRESSION "ERROR"
+  PASS_REGULAR_EXPRESSION "tapped: model 4 taps 2 Gamma 3.0 phi = 0[.][0-9]")
 add_example_test(aggregation ${np} ${GC_EXAMPLES}/aggregation/in.aggregation
   "Total wall time" -var n 300 -var steps 2000)
 
