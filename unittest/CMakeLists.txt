@@ -119,10 +119,7 @@ endforeach()
 # main job with a check of its outputs, and the analysis tools' own tests.
 find_program(GC_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 set(GC_EXAMPLES ${PROJECT_SOURCE_DIR}/examples)
-function(add_example_test name nprocs input pass_regex)
-  set(test_name Example:${name}_np${nprocs})
-  set(folder ${CMAKE_CURRENT_BINARY_DIR}/examples/${name}_np${nprocs})
-  file(MAKE_DIRECTORY ${folder})
+function(add_lmp_test test_name folder nprocs input pass_regex)
   gc_launcher(launch ${nprocs})
   add_test(NAME ${test_name}
     COMMAND ${launch} ${LAMMPS_BINARY_DIR}/lmp -in ${input}
@@ -130,6 +127,21 @@ function(add_example_test name nprocs input pass_regex)
     WORKING_DIRECTORY ${folder})
   set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "${GC_TEST_ENVIRONMENT}"
     PROCESSORS ${nprocs} PASS_REGULAR_EXPRESSION "${pass_regex}" FAIL_REGULAR_EXPRESSION "ERROR")
+endfunction()
+
+function(add_example_test name nprocs input pass_regex)
+  set(folder ${CMAKE_CURRENT_BINARY_DIR}/examples/${name}_np${nprocs})
+  file(MAKE_DIRECTORY ${folder})
+  add_lmp_test(Example:${name}_np${nprocs} ${folder} ${nprocs} ${input} "${pass_regex}" ${ARGN})
+endfunction()
+
+# a run in the folder that example test AFTER leaves behind (its files are the input)
+function(add_followup_example_test name after nprocs input pass_regex)
+  set(fixture ${after}_np${nprocs})
+  add_lmp_test(Example:${name}_np${nprocs} ${CMAKE_CURRENT_BINARY_DIR}/examples/${fixture}
+    ${nprocs} ${input} "${pass_regex}" ${ARGN})
+  set_tests_properties(Example:${fixture} PROPERTIES FIXTURES_SETUP ${fixture})
+  set_tests_properties(Example:${name}_np${nprocs} PROPERTIES FIXTURES_REQUIRED ${fixture})
 endfunction()
 
 set(GC_SETTLE_SHORT -var potentials ${PROJECT_SOURCE_DIR}/potentials -var n 300 -var tau 30
@@ -149,27 +161,16 @@ endif()
 # a run with restart files, then a second one continued from the first file
 add_example_test(settling_restart ${np} ${GC_EXAMPLES}/settling/in.settle
   "settled: model 4 n 300 tau_ramp 30 phi = 0[.][1-7]" ${GC_SETTLE_SHORT} -var nrestart 2000)
-gc_launcher(launch ${np})
-add_test(NAME Example:settling_resume_np${np}
-  COMMAND ${launch} ${LAMMPS_BINARY_DIR}/lmp -in ${GC_EXAMPLES}/settling/in.settle
-    -log none ${GC_SETTLE_SHORT} -var nrestart 2000 -var resume 2000
-  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/examples/settling_restart_np${np})
-set_tests_properties(Example:settling_restart_np${np} PROPERTIES FIXTURES_SETUP settle_restart)
-set_tests_properties(Example:settling_resume_np${np} PROPERTIES FIXTURES_REQUIRED settle_restart
-  ENVIRONMENT "${GC_TEST_ENVIRONMENT}" PROCESSORS ${np} FAIL_REGULAR_EXPRESSION "ERROR"
-  PASS_REGULAR_EXPRESSION "read_restart.*\n(.*\n)*settled: model 4 n 300 tau_ramp 30 phi = 0[.][1-7]")
+add_followup_example_test(settling_resume settling_restart ${np} ${GC_EXAMPLES}/settling/in.settle
+  "read_restart.*\n(.*\n)*settled: model 4 n 300 tau_ramp 30 phi = 0[.][1-7]" ${GC_SETTLE_SHORT}
+  -var nrestart 2000 -var resume 2000)
 # a short pour into a small box, then two taps of the bed it wrote
 add_example_test(pouring ${np} ${GC_EXAMPLES}/pouring/in.pour
   "bed: model 4 n 60 phi = 0[.][0-9]" -var potentials ${PROJECT_SOURCE_DIR}/potentials -var n 60
   -var side 5 -var tsettle 20 -var nthermo 1000)
-add_test(NAME Example:tapping_np${np}
-  COMMAND ${launch} ${LAMMPS_BINARY_DIR}/lmp -in ${GC_EXAMPLES}/pouring/in.tap -log none
-    -var potentials ${PROJECT_SOURCE_DIR}/potentials -var bed pour.data -var ntaps 2 -var relax 20
-  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/examples/pouring_np${np})
-set_tests_properties(Example:pouring_np${np} PROPERTIES FIXTURES_SETUP poured_bed)
-set_tests_properties(Example:tapping_np${np} PROPERTIES FIXTURES_REQUIRED poured_bed
-  ENVIRONMENT "${GC_TEST_ENVIRONMENT}" PROCESSORS ${np} FAIL_REGULAR_EXPRESSION "ERROR"
-  PASS_REGULAR_EXPRESSION "tapped: model 4 taps 2 Gamma 3.0 phi = 0[.][0-9]")
+add_followup_example_test(tapping pouring ${np} ${GC_EXAMPLES}/pouring/in.tap
+  "tapped: model 4 taps 2 Gamma 3.0 phi = 0[.][0-9]" -var potentials ${PROJECT_SOURCE_DIR}/potentials
+  -var bed pour.data -var ntaps 2 -var relax 20)
 add_example_test(aggregation ${np} ${GC_EXAMPLES}/aggregation/in.aggregation
   "Total wall time" -var n 300 -var steps 2000)
 

@@ -202,8 +202,9 @@ void FixWallRognon::post_force(int /*vflag*/)
   if (wiggle) {
     const double omega_w = MY_2PI / period;
     const double phase = omega_w * (current_time() - wiggle_origin);
-    wlo += amplitude * (1.0 - cos(phase));
-    whi += amplitude * (1.0 - cos(phase));
+    const double shift = amplitude * (1.0 - cos(phase));
+    wlo += shift;
+    whi += shift;
     vwall = amplitude * omega_w * sin(phase);
   }
 
