@@ -16,11 +16,12 @@ memory per atom (LAMMPS' estimate: atoms, neighbor lists, contact history).
 import argparse
 import os
 from statistics import median
-import re
 import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+import lammps_runs  # noqa: E402
 
 # label, pair and fix commands, label of the stock style to compare with
 VARIANTS = [
@@ -71,26 +72,18 @@ def variant_input(data, steps, rnd, label, pair):
 
 
 def parse(log):
-    """{(round, label): {loop, procs, steps, atoms, pair_min, pair_max, mbytes}}"""
+    """{(round, label): the timed run of that variant (lammps_runs.runs)}"""
     results = {}
-    label = None
-    for line in log.splitlines():
-        if line.startswith("VARIANT "):
-            rnd, name = line[len("VARIANT "):].strip().split(" ", 1)
-            label = (int(rnd), name)
-            continue
-        m = re.match(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", line)
-        if m and label:
-            loop, procs, steps, atoms = float(m[1]), int(m[2]), int(m[3]), int(m[4])
-            results.setdefault(label, {}).update(loop=loop, procs=procs, steps=steps, atoms=atoms)
-        m = re.match(r"Per MPI rank memory allocation \(min/avg/max\) = \S+ \| (\S+) \|", line)
-        if m and label:
-            results.setdefault(label, {})["mbytes"] = float(m[1])
-        m = re.match(r"Pair\s+\|\s+(\S+)\s+\|\s+(\S+)\s+\|\s+(\S+)", line)
-        if m and label and "steps" in results.get(label, {}) and results[label]["steps"] > 100:
-            results[label]["pair_min"] = float(m[1])
-            results[label]["pair_max"] = float(m[3])
+    for chunk in log.split("\nVARIANT ")[1:]:
+        heading, text = chunk.split("\n", 1)
+        rnd, label = heading.strip().split(" ", 1)
+        results[(int(rnd), label)] = lammps_runs.runs(text)[-1]
     return results
+
+
+def pair_time(run):
+    """Pair seconds of the slowest rank"""
+    return run["timing"]["Pair"][2]
 
 
 def main():
@@ -106,13 +99,10 @@ def main():
     infile = os.path.join(work, "in.pair_throughput")
     with open(infile, "w") as f:
         f.write(make_input(os.path.abspath(args.data), args.steps, args.rounds))
-    cmd = [os.path.join(ROOT, "bin", "lmp"), "-in", infile, "-log",
-           os.path.join(work, f"log.pair_throughput.np{args.np}"), "-screen", "none"]
-    if args.np > 1:
-        cmd = ["mpirun", "-np", str(args.np), "--oversubscribe"] + cmd
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    subprocess.run(cmd, check=True, env=env)
-    with open(os.path.join(work, f"log.pair_throughput.np{args.np}")) as f:
+    log = os.path.join(work, f"log.pair_throughput.np{args.np}")
+    subprocess.run(lammps_runs.command(["-in", infile, "-log", log, "-screen", "none"], args.np),
+                   check=True, env=lammps_runs.environment())
+    with open(log, encoding="utf-8") as f:
         results = parse(f.read())
 
     print(f"# {args.steps} steps, {args.np} rank(s), {args.rounds} rounds, "
@@ -122,15 +112,15 @@ def main():
     for label, _, reference in VARIANTS:
         runs = [results[(rnd, label)] for rnd in range(args.rounds)]
         rate = median([r["atoms"] * r["steps"] / r["loop"] / 1e6 for r in runs])
-        pair = median([r["pair_max"] / r["steps"] * 1e6 for r in runs])
+        pair = median([pair_time(r) / r["steps"] * 1e6 for r in runs])
         ratio = ""
         if reference:
             ratio = "{:.2f}x".format(median([
-                results[(rnd, reference)]["pair_max"] / results[(rnd, label)]["pair_max"]
+                pair_time(results[(rnd, reference)]) / pair_time(results[(rnd, label)])
                 for rnd in range(args.rounds)
             ]))
         # LAMMPS' own estimate (atoms, neighbor lists, history), all ranks
-        memory = median([r["mbytes"] * 1024**2 * r["procs"] / r["atoms"] for r in runs])
+        memory = median([r["mbytes"][1] * 1024**2 * r["procs"] / r["atoms"] for r in runs])
         print(f"{label:42s} {rate:12.2f} {pair:12.1f} {ratio:>10s} {memory:10.0f}")
     return 0
 

@@ -15,35 +15,28 @@ and the ratio evaluation / force step.
 
 import argparse
 import os
-import re
-import subprocess
 import sys
 import tempfile
 from statistics import median
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+import lammps_runs  # noqa: E402
 
 
 def measure(n, phi, steps, nprocs):
-    command = [os.path.join(ROOT, "bin/lmp"), "-in", os.path.join(ROOT, "bench/in.scaling"),
-               "-var", "n", str(n), "-var", "phi", str(phi), "-var", "steps", str(steps),
-               "-var", "potentials", os.path.join(ROOT, "potentials"), "-screen", "none"]
-    if nprocs > 1:
-        command = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + command
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     with tempfile.TemporaryDirectory() as folder:
-        subprocess.run(command + ["-log", "log.lammps"], cwd=folder, env=env, check=True)
-        with open(os.path.join(folder, "log.lammps"), encoding="utf-8") as handle:
-            log = handle.read()
-    loops = [float(t) for t in re.findall(r"^Loop time of (\S+) on", log, re.M)]
-    outputs = [float(t) for t in
-               re.findall(r"^Output\s*\|\s*\S+\s*\|\s*\S+\s*\|\s*(\S+)", log, re.M)]
-    memory = [float(m) for m in re.findall(
-        r"^Per MPI rank memory allocation \(min/avg/max\) = \S+ \| (\S+) \|", log, re.M)]
-    return {"step_ms": 1e3 * loops[-3] / steps, "rate": n * steps / loops[-3],
-            "bytes_per_atom": memory[-3] * 1024**2 * nprocs / n,
-            "ghost_shell": loops[-2] / loops[-3],
-            "eval_ms": 1e3 * (outputs[-1] - outputs[-2]) / steps}
+        log = lammps_runs.run(["-in", os.path.join(ROOT, "bench/in.scaling"), "-var", "n", n,
+                               "-var", "phi", phi, "-var", "steps", steps,
+                               "-var", "potentials", os.path.join(ROOT, "potentials")],
+                              folder, nprocs)
+    # the last three runs: no compute, compute defined, compute evaluated every step
+    plain, defined, evaluated = lammps_runs.runs(log)[-3:]
+    return {"step_ms": 1e3 * plain["seconds"] / steps, "rate": n * steps / plain["seconds"],
+            "bytes_per_atom": plain["mbytes"][1] * 1024**2 * nprocs / n,
+            "ghost_shell": defined["seconds"] / plain["seconds"],
+            "eval_ms": 1e3 * (evaluated["timing"]["Output"][2] - defined["timing"]["Output"][2])
+            / steps}
 
 
 def main():

@@ -18,8 +18,6 @@ Writes a table to stdout and the plot build/bench/speed_vs_error.png (--plot).
 import argparse
 import math
 import os
-import re
-import subprocess
 import sys
 import tempfile
 
@@ -28,17 +26,7 @@ import numpy as np
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 import gc_analysis  # noqa: E402
-
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-
-
-def lammps(args, folder, nprocs=1):
-    command = [os.path.join(ROOT, "bin/lmp")] + args + ["-screen", "none", "-log", "log.lammps"]
-    if nprocs > 1:
-        command = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + command
-    subprocess.run(command, cwd=folder, env=ENV, check=True)
-    with open(os.path.join(folder, "log.lammps"), encoding="utf-8") as handle:
-        return handle.read()
+import lammps_runs  # noqa: E402
 
 
 def hertz_contact_time(v, kn=1000.0, m_eff=0.5, r_eff=0.25):
@@ -55,7 +43,7 @@ def collision(dt, v, damp, cohesion):
                 "-var", "v", repr(v), "-var", "damp", repr(damp)]
         if cohesion:
             args += ["-var", "Fc", repr(cohesion[0]), "-var", "D", repr(cohesion[1])]
-        lammps(args, folder)
+        lammps_runs.run(args, folder)
         data = np.loadtxt(os.path.join(folder, "collision.dat"))
     t, overlap, vrel = data[:, 0], data[:, 1], data[:, 2]
     touching = overlap > 0
@@ -73,17 +61,15 @@ def collision(dt, v, damp, cohesion):
 def settling(dt, seed, n, tau, hold, nprocs):
     """(phi_settled, f_v, wall seconds per simulated time unit)"""
     with tempfile.TemporaryDirectory() as folder:
-        log = lammps(["-in", os.path.join(ROOT, "examples/settling/in.settle"),
-                      "-var", "potentials", os.path.join(ROOT, "potentials"),
-                      "-var", "model", "4", "-var", "n", str(n), "-var", "tau", repr(tau),
-                      "-var", "hold", repr(hold), "-var", "dt", repr(dt),
-                      "-var", "seed", str(seed), "-var", "nthermo", str(round(10 / dt))],
-                     folder, nprocs)
+        log = lammps_runs.run(
+            ["-in", os.path.join(ROOT, "examples/settling/in.settle"),
+             "-var", "potentials", os.path.join(ROOT, "potentials"), "-var", "model", "4",
+             "-var", "n", n, "-var", "tau", repr(tau), "-var", "hold", repr(hold),
+             "-var", "dt", repr(dt), "-var", "seed", seed, "-var", "nthermo", round(10 / dt)],
+            folder, nprocs)
         settled = gc_analysis.read_table(os.path.join(folder, "settle.dat")).settled()
-    loops = [(int(steps), float(seconds)) for seconds, steps in
-             re.findall(r"^Loop time of (\S+) on \d+ procs for (\d+) steps", log, re.M)]
-    steps, seconds = max(loops)
-    return settled["phi"], settled["f_v"], seconds / (steps * dt)
+    longest = max(lammps_runs.runs(log), key=lambda run: run["steps"])
+    return settled["phi"], settled["f_v"], longest["seconds"] / (longest["steps"] * dt)
 
 
 def main():

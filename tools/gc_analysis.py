@@ -11,6 +11,8 @@ import pathlib
 
 import numpy as np
 
+import lammps_runs
+
 COLUMNS = ("time", "phi", "P_target", "P", "f_v", "N_dv", "N_structural", "largest")
 
 # Nan & Hoy's fit of model 4 (DESIGN.md section 1)
@@ -172,22 +174,12 @@ def contact_overlaps(box, positions, diameters):
 
 def read_timing(path):
     """Shares (in %) of Pair, Neigh, Comm, Output, Modify, Other in the longest run of a log."""
-    with open(path, encoding="utf-8") as handle:
-        lines = handle.read().splitlines()
-    runs, steps = [], None
-    for k, line in enumerate(lines):
-        if line.startswith("Loop time of"):
-            steps = int(line.split(" for ")[1].split()[0])
-        elif line.startswith("Section |") and steps is not None:
-            shares = {}
-            for row in lines[k + 2:k + 8]:
-                words = [w.strip() for w in row.split("|")]
-                if len(words) == 6:
-                    shares[words[0]] = float(words[5])
-            runs.append((steps, shares))
-    if not runs:
+    timed = [run for run in lammps_runs.runs(pathlib.Path(path).read_text(encoding="utf-8"))
+             if run["timing"]]
+    if not timed:
         raise ValueError(f"{path}: no timing breakdown")
-    return max(runs, key=lambda run: run[0])[1]
+    longest = max(timed, key=lambda run: run["steps"])
+    return {name: values[3] for name, values in longest["timing"].items()}
 
 
 def mean_and_error(values):

@@ -41,6 +41,7 @@ import time
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import gc_analysis  # noqa: E402
+import lammps_runs  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 RESULT_COLUMNS = ("model", "tau_ramp", "seed", "n", "hold", "phi_settled", "f_v", "N_dv",
@@ -74,11 +75,9 @@ class Run:
         if args.restart_every:
             variables["nrestart"] = str(args.restart_every)
         self.hold = float(variables["hold"])
-        self.command = []
-        if args.np > 1:
-            self.command += shlex.split(args.launcher.format(np=args.np))
-        self.command += [str(args.lmp), "-in", str(ROOT / "examples/settling/in.settle"),
-                         "-screen", "none"]
+        self.command = lammps_runs.command(
+            ["-in", ROOT / "examples/settling/in.settle", "-screen", "none"], args.np, args.lmp,
+            args.launcher)
         for name, value in variables.items():
             self.command += ["-var", name, value]
         self.restarts = bool(args.restart_every)
@@ -118,11 +117,8 @@ class Run:
             for stale in restarts + [self.table_path, wall]:
                 stale.unlink(missing_ok=True)
             command = self.command + ["-log", "log.settle"]
-        env = dict(os.environ)
-        if os.geteuid() == 0:
-            env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
         self.started = time.time()
-        self.process = subprocess.Popen(command, cwd=self.folder, env=env,
+        self.process = subprocess.Popen(command, cwd=self.folder, env=lammps_runs.environment(),
                                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
 
     def progress(self):
@@ -228,10 +224,10 @@ def add_run_options(parser, every):
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
                         help="runs at the same time")
     parser.add_argument("--np", type=int, default=1, help="MPI ranks per run")
-    parser.add_argument("--launcher", default="mpirun -np {np} --oversubscribe",
+    parser.add_argument("--launcher", default=lammps_runs.MPIRUN,
                         help="how a run on more than one rank starts; {np} is the rank count "
                         "(e.g. 'srun -n {np}')")
-    parser.add_argument("--lmp", type=pathlib.Path, default=ROOT / "bin/lmp")
+    parser.add_argument("--lmp", type=pathlib.Path, default=lammps_runs.LMP)
     parser.add_argument("--every", type=float, default=every, help="seconds between progress lines")
 
 

@@ -15,6 +15,7 @@ import numpy as np
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "bench"))
 import gc_analysis  # noqa: E402
+import lammps_runs  # noqa: E402
 import plots  # noqa: E402
 import sensitivity  # noqa: E402
 import stiffness_dt  # noqa: E402
@@ -144,6 +145,32 @@ class TimingTest(unittest.TestCase):
             shares = gc_analysis.read_timing(log)
         self.assertEqual(shares["Pair"], 79.58)
         self.assertEqual(sorted(shares), ["Comm", "Modify", "Neigh", "Other", "Output", "Pair"])
+
+    def test_runs_of_a_log(self):
+        log = ("Per MPI rank memory allocation (min/avg/max) = 16.5 | 17.25 | 18 Mbytes\n"
+               "Loop time of 0.5 on 2 procs for 100 steps with 1000 atoms\n\n"
+               "Per MPI rank memory allocation (min/avg/max) = 19 | 19.5 | 20 Mbytes\n"
+               "Loop time of 48.9 on 2 procs for 200000 steps with 1000 atoms\n\n"
+               "Section |  min time  |  avg time  |  max time  |%varavg| %total\n"
+               "---------------------------------------------------------------\n"
+               "Pair    | 30 | 35.5 | 41 |   2.0 | 72.6\n"
+               "Other   |    | 0.5  |    |       |  1.1\n\n"
+               "Loop time of 1e-06 on 2 procs for 0 steps with 1000 atoms\n")
+        first, timed, last = lammps_runs.runs(log)
+        self.assertEqual((first["seconds"], first["procs"], first["steps"], first["atoms"]),
+                         (0.5, 2, 100, 1000))
+        self.assertEqual(first["mbytes"], (16.5, 17.25, 18.0))
+        self.assertIsNone(first["timing"])    # run ... post no
+        self.assertEqual(timed["timing"], {"Pair": (30.0, 35.5, 41.0, 72.6),
+                                           "Other": (None, 0.5, None, 1.1)})
+        self.assertEqual(timed["mbytes"], (19.0, 19.5, 20.0))
+        self.assertIsNone(last["mbytes"])
+
+    def test_command_line(self):
+        self.assertEqual(lammps_runs.command(["-in", "in.x"], 1, "lmp"), ["lmp", "-in", "in.x"])
+        self.assertEqual(lammps_runs.command(["-var", "n", 5], 4, "lmp", "srun -n {np}"),
+                         ["srun", "-n", "4", "lmp", "-var", "n", "5"])
+        self.assertEqual(lammps_runs.command([], 2, "lmp")[:3], ["mpirun", "-np", "2"])
 
 
 class StiffnessChoiceTest(unittest.TestCase):

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -35,6 +36,39 @@ inline MPI_Comm one_rank()
   return MPI_COMM_SELF;
 #endif
 }
+
+inline int comm_rank(MPI_Comm comm = MPI_COMM_WORLD)
+{
+  int rank;
+  MPI_Comm_rank(comm, &rank);
+  return rank;
+}
+
+inline int comm_size(MPI_Comm comm = MPI_COMM_WORLD)
+{
+  int size;
+  MPI_Comm_size(comm, &size);
+  return size;
+}
+
+// a file name for the tests of this rank count (the 1, 2 and 4 rank tests
+// run at the same time in one folder); the file is removed with the object
+class ScratchFile {
+ public:
+  ScratchFile(const std::string &stem, const std::string &extension) :
+      path(fmt::format("{}_np{}.{}", stem, comm_size(), extension))
+  {
+  }
+  ~ScratchFile()
+  {
+    MPI_Barrier(MPI_COMM_WORLD);
+    if (comm_rank() == 0) std::remove(path.c_str());
+  }
+  ScratchFile(const ScratchFile &) = delete;
+  ScratchFile &operator=(const ScratchFile &) = delete;
+
+  const std::string path;
+};
 
 // a LAMMPS instance that is deleted with the object
 class Lammps {
@@ -128,6 +162,36 @@ inline State run_state(MPI_Comm comm, const std::string &commands)
   return {lmp.gather("x"), lmp.gather("f"), lmp.gather("torque")};
 }
 
+// the same input on this rank alone and on all ranks
+struct OneAndAll {
+  State one, all;
+};
+
+inline OneAndAll on_one_and_all_ranks(const std::string &input)
+{
+  return {run_state(one_rank(), input), run_state(MPI_COMM_WORLD, input)};
+}
+
+// restart continuation on all ranks: "uninterrupted" runs BEFORE,
+// write_restart, AFTER; "continued" runs read_restart of that file, REDEFINE
+// (what a restart file does not hold: fixes, comm_modify, ...), AFTER.  The
+// two must end in the same state.
+struct Continuation {
+  State uninterrupted, continued;
+};
+
+inline Continuation restart_continuation(const std::string &stem, const std::string &before,
+                                         const std::string &redefine, const std::string &after)
+{
+  const ScratchFile file(stem, "restart");
+  Continuation result;
+  result.uninterrupted =
+      run_state(MPI_COMM_WORLD, before + "\nwrite_restart " + file.path + "\n" + after);
+  result.continued =
+      run_state(MPI_COMM_WORLD, "read_restart " + file.path + "\n" + redefine + "\n" + after);
+  return result;
+}
+
 // largest |a - b| relative to the largest |a|
 inline double max_relative_difference(const std::vector<double> &a, const std::vector<double> &b)
 {
@@ -161,20 +225,6 @@ inline void reference_collision(double kn, double eta_n0, double v0, double reff
   } while (x > 0.0 || t < 10 * h);
   tcontact = t;
   restitution = -u / v0;
-}
-
-inline int comm_rank(MPI_Comm comm = MPI_COMM_WORLD)
-{
-  int rank;
-  MPI_Comm_rank(comm, &rank);
-  return rank;
-}
-
-inline int comm_size(MPI_Comm comm = MPI_COMM_WORLD)
-{
-  int size;
-  MPI_Comm_size(comm, &size);
-  return size;
 }
 
 }    // namespace GcTest

@@ -206,7 +206,8 @@ TEST(VoidsConstructed, DumpGridWritesTheVoidLabelOfEverySubcell)
   for (int k = 2; k < 4; k++)
     for (int j = 2; j < 4; j++)
       for (int i = 2; i < 4; i++) holes.push_back({i, j, k});
-  const std::string file = fmt::format("voids_np{}.grid", GcTest::comm_size());
+  const GcTest::ScratchFile grid("voids", "grid");
+  const std::string &file = grid.path;
   {
     Lammps lmp;
     lmp.commands(empty_box(8, 8, 8) + filled_but(8, 0.2, holes) +
@@ -237,7 +238,6 @@ TEST(VoidsConstructed, DumpGridWritesTheVoidLabelOfEverySubcell)
     // labels: the smallest global subcell index (x fastest) of each void
     EXPECT_EQ(cells_of_label[(2 * 8 + 2) * 8 + 2], 8);
     EXPECT_EQ(cells_of_label[(5 * 8 + 5) * 8 + 5], 2);
-    std::remove(file.c_str());
   }
 }
 

@@ -194,7 +194,7 @@ TEST(PerTypePair, UnsetPairsMixAndTheFixesFillWhatPairCoeffLeaves)
 
 TEST(PerTypePair, CoefficientsSurviveDataFilesAndRestarts)
 {
-  const std::string file = fmt::format("per_type_np{}", GcTest::comm_size());
+  const GcTest::ScratchFile data("per_type", "data");
   const std::string model = "pair_style granular/rognon\n" +
       our_pair("1 1", fmt::format("rolling {} twisting marshall", ROLL11)) +
       our_pair("2 2", fmt::format("rolling {} twisting marshall", ROLL22)) +
@@ -204,31 +204,22 @@ TEST(PerTypePair, CoefficientsSurviveDataFilesAndRestarts)
   // write_restart between runs change the contact history's last digits
   // (stock pair granular too), which the packing amplifies
   const auto plain = GcTest::run_state(MPI_COMM_WORLD,
-                                       packing() + model + "write_data " + file +
-                                           ".data pair ij\nrun 300 post no\nrun 300 post no");
+                                       packing() + model + "write_data " + data.path +
+                                           " pair ij\nrun 300 post no\nrun 300 post no");
   const auto from_data = GcTest::run_state(
       MPI_COMM_WORLD,
       "units lj\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
       "pair_style granular/rognon\nread_data " +
-          file +
-          ".data\n"
+          data.path +
+          "\n"
           "timestep 0.001\nfix 1 all nve/sphere\nrun 300 post no\nrun 300 post no");
   EXPECT_LE(max_relative_difference(plain.x, from_data.x), 1e-14);
   EXPECT_LE(max_relative_difference(plain.torque, from_data.torque), 1e-12);
-  const auto uninterrupted = GcTest::run_state(
-      MPI_COMM_WORLD,
-      packing() + model + "run 300 post no\nwrite_restart " + file + ".restart\nrun 300 post no");
-  const auto continued =
-      GcTest::run_state(MPI_COMM_WORLD,
-                        "read_restart " + file +
-                            ".restart\ncomm_modify vel yes\nfix 1 all nve/sphere\nrun 300 post no");
-  EXPECT_LE(max_relative_difference(uninterrupted.x, continued.x), 1e-14);
-  EXPECT_LE(max_relative_difference(uninterrupted.torque, continued.torque), 1e-12);
-  MPI_Barrier(MPI_COMM_WORLD);
-  if (GcTest::comm_rank() == 0) {
-    std::remove((file + ".data").c_str());
-    std::remove((file + ".restart").c_str());
-  }
+  const auto runs =
+      GcTest::restart_continuation("per_type", packing() + model + "run 300 post no",
+                                   "comm_modify vel yes\nfix 1 all nve/sphere", "run 300 post no");
+  EXPECT_LE(max_relative_difference(runs.uninterrupted.x, runs.continued.x), 1e-14);
+  EXPECT_LE(max_relative_difference(runs.uninterrupted.torque, runs.continued.torque), 1e-12);
 }
 
 /* ----------------------------------------------------------------------
@@ -422,38 +413,37 @@ TEST(FrictionOutput, CountsTheTouchingContacts)
 
 TEST(FrictionParallel, AllRanksAgreeWithOneRank)
 {
-  const std::string input = packing() + FULL_MODEL + "run 1000 post no";
-  const auto serial = GcTest::run_state(GcTest::one_rank(), input);
-  const auto all = GcTest::run_state(MPI_COMM_WORLD, input);
-  EXPECT_LE(max_relative_difference(serial.x, all.x), 1e-12);
-  EXPECT_LE(max_relative_difference(serial.torque, all.torque), 1e-9);
+  const auto runs = GcTest::on_one_and_all_ranks(packing() + FULL_MODEL + "run 1000 post no");
+  EXPECT_LE(max_relative_difference(runs.one.x, runs.all.x), 1e-12);
+  EXPECT_LE(max_relative_difference(runs.one.torque, runs.all.torque), 1e-9);
 }
 
-TEST(FrictionRestart, ContinuationMatchesAndMissingFixesAreAnError)
+TEST(FrictionRestart, ContinuationMatchesTheUninterruptedRun)
 {
-  const std::string file = fmt::format("friction_np{}.restart", GcTest::comm_size());
   const std::string fixes = "comm_modify vel yes\n"
                             "fix roll all friction/rolling 285.7 0.5 0.5\n"
                             "fix twist all friction/twisting marshall\n"
-                            "fix 1 all nve/sphere\n";
-  const auto uninterrupted = GcTest::run_state(
-      MPI_COMM_WORLD,
-      packing() + FULL_MODEL + "run 500 post no\nwrite_restart " + file + "\nrun 500 post no");
-  const auto continued =
-      GcTest::run_state(MPI_COMM_WORLD, "read_restart " + file + "\n" + fixes + "run 500 post no");
-  EXPECT_LE(max_relative_difference(uninterrupted.x, continued.x), 1e-13);
-  EXPECT_LE(max_relative_difference(uninterrupted.torque, continued.torque), 1e-10);
+                            "fix 1 all nve/sphere";
+  const auto runs = GcTest::restart_continuation(
+      "friction", packing() + FULL_MODEL + "run 500 post no", fixes, "run 500 post no");
+  EXPECT_LE(max_relative_difference(runs.uninterrupted.x, runs.continued.x), 1e-13);
+  EXPECT_LE(max_relative_difference(runs.uninterrupted.torque, runs.continued.torque), 1e-10);
+}
+
+TEST(FrictionRestart, MissingFixIsAnError)
+{
+  const GcTest::ScratchFile file("friction_missing", "restart");
   {
     Lammps lmp;
-    lmp.commands("read_restart " + file +
-                 "\ncomm_modify vel yes\nfix roll all friction/rolling 285.7 0.5 0.5\n"
-                 "fix 1 all nve/sphere");
-    const std::string message = lmp.error_of("run 10 post no");
-    EXPECT_NE(message.find("restart file holds contact history"), std::string::npos) << message;
-    EXPECT_NE(message.find("twisting"), std::string::npos) << message;
+    lmp.commands(packing() + FULL_MODEL + "run 50 post no\nwrite_restart " + file.path);
   }
-  MPI_Barrier(MPI_COMM_WORLD);
-  if (GcTest::comm_rank() == 0) std::remove(file.c_str());
+  Lammps lmp;
+  lmp.commands("read_restart " + file.path +
+               "\ncomm_modify vel yes\nfix roll all friction/rolling 285.7 0.5 0.5\n"
+               "fix 1 all nve/sphere");
+  const std::string message = lmp.error_of("run 10 post no");
+  EXPECT_NE(message.find("restart file holds contact history"), std::string::npos) << message;
+  EXPECT_NE(message.find("twisting"), std::string::npos) << message;
 }
 
 /* ----------------------------------------------------------------------

@@ -83,7 +83,8 @@ TEST(PressureRamp, OriginKeywordDelaysTheRamp)
 
 TEST(PressureRamp, RestartInTheMiddleOfTheRampMatchesTheUninterruptedRun)
 {
-  const std::string file = fmt::format("ramp_np{}.restart", GcTest::comm_size());
+  const GcTest::ScratchFile restart("ramp", "restart");
+  const std::string &file = restart.path;
   const std::string model = std::string(FRICTIONAL) +
       "fix baro all nph/sphere/ramp iso 0.0 0.02 5.0 ptemp 1e-4 ramp 20.0\n"
       "fix damp all viscous 0.5\n";
@@ -106,8 +107,6 @@ TEST(PressureRamp, RestartInTheMiddleOfTheRampMatchesTheUninterruptedRun)
   EXPECT_NEAR(target_ref, 0.02 * 10.0 / 20.0, 1e-15);
   EXPECT_NEAR(lmp->domain->prd[0], box_ref, 1e-12 * box_ref);
   EXPECT_LE(max_relative_difference(x_ref, lmp.gather("x")), 1e-12);
-  MPI_Barrier(MPI_COMM_WORLD);
-  if (GcTest::comm_rank() == 0) std::remove(file.c_str());
 }
 
 TEST(PressureRamp, ConstantTargetIsFixNphSphere)
@@ -201,9 +200,8 @@ TEST(PressureRamp, AllRanksAgreeWithOneRank)
   const std::string input = packing() + FRICTIONAL +
       "fix baro all nph/sphere/ramp iso 0.0 0.02 5.0 ptemp 1e-4 ramp 10.0\n"
       "fix damp all viscous 0.5\nrun 1500 post no";
-  const auto serial = GcTest::run_state(GcTest::one_rank(), input);
-  const auto all = GcTest::run_state(MPI_COMM_WORLD, input);
-  EXPECT_LE(max_relative_difference(serial.x, all.x), 1e-11);
+  const auto runs = GcTest::on_one_and_all_ranks(input);
+  EXPECT_LE(max_relative_difference(runs.one.x, runs.all.x), 1e-11);
 }
 
 TEST(PressureRampBadInput, ErrorsNameTheProblem)

@@ -195,36 +195,25 @@ TEST(WallContact, WiggleMovesThePlaneAsACosine)
 
 TEST(WallParallel, AllRanksAgreeWithOneRank)
 {
-  const std::string input = packing_on_floor(FLOOR_LAW) + "run 2000 post no";
-  const auto serial = GcTest::run_state(GcTest::one_rank(), input);
-  const auto all = GcTest::run_state(MPI_COMM_WORLD, input);
-  EXPECT_LE(max_relative_difference(serial.x, all.x), 1e-10);
-  EXPECT_LE(max_relative_difference(serial.torque, all.torque), 1e-6);
+  const auto runs = GcTest::on_one_and_all_ranks(packing_on_floor(FLOOR_LAW) + "run 2000 post no");
+  EXPECT_LE(max_relative_difference(runs.one.x, runs.all.x), 1e-10);
+  EXPECT_LE(max_relative_difference(runs.one.torque, runs.all.torque), 1e-6);
 }
 
 TEST(WallRestart, ContinuationKeepsTheWallSprings)
 {
-  const std::string file = fmt::format("wall_np{}.restart", GcTest::comm_size());
   const std::string wiggle = "wiggle 0.02 1.5";
-  const auto uninterrupted =
-      GcTest::run_state(MPI_COMM_WORLD,
-                        packing_on_floor(FLOOR_LAW, wiggle) + "run 2000 post no\nwrite_restart " +
-                            file + "\nrun 1000 post no");
-  const auto continued =
-      GcTest::run_state(MPI_COMM_WORLD,
-                        "read_restart " + file +
-                            "\ncomm_modify vel yes\npair_style granular/rognon\n"
-                            "pair_coeff * * kn 1000 damp 50 cohesion 0.01 0.01 tangential 285.7 "
-                            "0.5 0.5\nfix roll all friction/rolling 285.7 0.5 0.5\n"
-                            "fix twist all friction/twisting marshall\n"
-                            "fix w all wall/rognon " +
-                            FLOOR_LAW + " zplane -1 9 " + wiggle +
-                            "\nfix g all gravity 1.0 vector 0 0 -1\n"
-                            "fix 1 all nve/sphere\nrun 1000 post no");
-  EXPECT_LE(max_relative_difference(uninterrupted.x, continued.x), 1e-13);
-  EXPECT_LE(max_relative_difference(uninterrupted.torque, continued.torque), 1e-10);
-  MPI_Barrier(MPI_COMM_WORLD);
-  if (GcTest::comm_rank() == 0) std::remove(file.c_str());
+  const auto runs = GcTest::restart_continuation(
+      "wall", packing_on_floor(FLOOR_LAW, wiggle) + "run 2000 post no",
+      "comm_modify vel yes\npair_style granular/rognon\n"
+      "pair_coeff * * kn 1000 damp 50 cohesion 0.01 0.01 tangential 285.7 0.5 0.5\n"
+      "fix roll all friction/rolling 285.7 0.5 0.5\nfix twist all friction/twisting marshall\n"
+      "fix w all wall/rognon " +
+          std::string(FLOOR_LAW) + " zplane -1 9 " + wiggle +
+          "\nfix g all gravity 1.0 vector 0 0 -1\nfix 1 all nve/sphere",
+      "run 1000 post no");
+  EXPECT_LE(max_relative_difference(runs.uninterrupted.x, runs.continued.x), 1e-13);
+  EXPECT_LE(max_relative_difference(runs.uninterrupted.torque, runs.continued.torque), 1e-10);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -410,28 +410,20 @@ static const char FULL_MODEL[] = "pair_style granular/rognon\n"
 
 TEST(Parallel, AllRanksAgreeWithOneRank)
 {
-  const std::string input = packing() + FULL_MODEL + "run 1000 post no";
-  const auto serial = GcTest::run_state(GcTest::one_rank(), input);
-  const auto all = GcTest::run_state(MPI_COMM_WORLD, input);
-  EXPECT_LE(max_relative_difference(serial.x, all.x), 1e-12);
-  EXPECT_LE(max_relative_difference(serial.f, all.f), 1e-9);
-  EXPECT_LE(max_relative_difference(serial.torque, all.torque), 1e-9);
+  const auto runs = GcTest::on_one_and_all_ranks(packing() + FULL_MODEL + "run 1000 post no");
+  EXPECT_LE(max_relative_difference(runs.one.x, runs.all.x), 1e-12);
+  EXPECT_LE(max_relative_difference(runs.one.f, runs.all.f), 1e-9);
+  EXPECT_LE(max_relative_difference(runs.one.torque, runs.all.torque), 1e-9);
 }
 
 TEST(Restart, ContinuationMatchesTheUninterruptedRun)
 {
-  const std::string file = fmt::format("rognon_np{}.restart", GcTest::comm_size());
-  const auto uninterrupted = GcTest::run_state(
-      MPI_COMM_WORLD,
-      packing() + FULL_MODEL + "run 500 post no\nwrite_restart " + file + "\nrun 500 post no");
-  const auto continued = GcTest::run_state(
-      MPI_COMM_WORLD,
-      "read_restart " + file + "\ncomm_modify vel yes\nfix 1 all nve/sphere\nrun 500 post no");
-  EXPECT_LE(max_relative_difference(uninterrupted.x, continued.x), 1e-14);
-  EXPECT_LE(max_relative_difference(uninterrupted.f, continued.f), 1e-12);
-  EXPECT_LE(max_relative_difference(uninterrupted.torque, continued.torque), 1e-12);
-  MPI_Barrier(MPI_COMM_WORLD);
-  if (GcTest::comm_rank() == 0) std::remove(file.c_str());
+  const auto runs =
+      GcTest::restart_continuation("rognon", packing() + FULL_MODEL + "run 500 post no",
+                                   "comm_modify vel yes\nfix 1 all nve/sphere", "run 500 post no");
+  EXPECT_LE(max_relative_difference(runs.uninterrupted.x, runs.continued.x), 1e-14);
+  EXPECT_LE(max_relative_difference(runs.uninterrupted.f, runs.continued.f), 1e-12);
+  EXPECT_LE(max_relative_difference(runs.uninterrupted.torque, runs.continued.torque), 1e-12);
 }
 
 /* ----------------------------------------------------------------------
@@ -442,8 +434,9 @@ TEST(Restart, ContinuationMatchesTheUninterruptedRun)
 // a file whose layout this version does not know is an error, not garbage
 TEST(Restart, UnknownCoefficientLayoutIsAnError)
 {
-  const std::string file = fmt::format("rognon_layout_np{}.restart", GcTest::comm_size());
-  const std::string patched = "patched_" + file;
+  const GcTest::ScratchFile original("rognon_layout", "restart"),
+      patched_file("rognon_layout_patched", "restart");
+  const std::string &file = original.path, &patched = patched_file.path;
   {
     Lammps lmp;
     lmp.commands(packing() +
@@ -469,11 +462,6 @@ TEST(Restart, UnknownCoefficientLayoutIsAnError)
   const std::string message = lmp.error_of("read_restart " + patched);
   EXPECT_NE(message.find("coefficient layout version 3 with 14 values"), std::string::npos)
       << message;
-  MPI_Barrier(MPI_COMM_WORLD);
-  if (GcTest::comm_rank() == 0) {
-    std::remove(file.c_str());
-    std::remove(patched.c_str());
-  }
 }
 
 TEST(BadInput, ErrorsNameTheOffendingKeyword)
