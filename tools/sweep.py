@@ -10,7 +10,8 @@ with --restart-every STEPS, continue from their newest restart file
 is done; the log of a continuation is log.settle.<step>, wall_s adds up the
 wall time of all parts).
 Progress is printed every --every seconds; the results are written to
-OUT/results.tsv.
+OUT/results.tsv, which keeps the rows of earlier sweeps into the same OUT
+(with the same --grid names) that this sweep does not run.
 
 --grid NAME V1 V2 ... (repeatable) runs every combination of the listed
 values of in.settle variables as well: each combination is a sweep folder of
@@ -157,8 +158,19 @@ class Run:
 
 
 def write_results(path, runs, grid_names=()):
+    """results.tsv of the finished runs, keeping the rows of other sweeps into the same
+    folder (same columns) that this sweep does not have."""
     rows = [run.result() for run in runs if run.done()]
     columns = (*grid_names, *RESULT_COLUMNS)
+    key_columns = (*grid_names, "model", "tau_ramp", "seed")
+
+    def key(row):
+        return tuple(str(row[c]) if isinstance(row[c], str) else f"{row[c]:g}"
+                     for c in key_columns)
+
+    if path.exists() and path.read_text(encoding="utf-8").split("\n", 1)[0] == "\t".join(columns):
+        ours = {key(row) for row in rows}
+        rows += [row for row in read_results(path) if key(row) not in ours]
     # written aside and renamed: array tasks that finish together never mix their tables
     partial = path.with_name(f".{path.name}.{os.getpid()}")
     with open(partial, "w", encoding="utf-8") as handle:

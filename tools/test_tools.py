@@ -317,6 +317,14 @@ class SweepAndPlotsTest(unittest.TestCase):
         self.assertEqual(sweep.main(argv), 0)
         return sweep.read_results(self.path / "sweep/results.tsv")
 
+    def test_a_second_sweep_into_the_folder_keeps_the_first_ones_rows(self):
+        self.run_sweep(["100", "1000"])
+        rows = self.run_sweep(["1e4"])
+        self.assertEqual(sorted({r["tau_ramp"] for r in rows}), [100, 1000, 1e4])
+        self.assertEqual(len(rows), 6)
+        rows = self.run_sweep(["100"])       # rows of runs it has are its own, not twice
+        self.assertEqual(len(rows), 6)
+
     def test_sweep_resumes_and_plots(self):
         rows = self.run_sweep(["100", "1000"])
         self.assertEqual(len(rows), 4)
