@@ -92,6 +92,7 @@ def main():
     parser.add_argument("--steps", type=int, default=1000)
     parser.add_argument("--np", type=int, default=1)
     parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--log", help="LAMMPS log (default build/bench/log.pair_throughput.npN)")
     args = parser.parse_args()
 
     work = os.path.join(ROOT, "build", "bench")
@@ -99,7 +100,7 @@ def main():
     infile = os.path.join(work, "in.pair_throughput")
     with open(infile, "w") as f:
         f.write(make_input(os.path.abspath(args.data), args.steps, args.rounds))
-    log = os.path.join(work, f"log.pair_throughput.np{args.np}")
+    log = args.log or os.path.join(work, f"log.pair_throughput.np{args.np}")
     subprocess.run(lammps_runs.command(["-in", infile, "-log", log, "-screen", "none"], args.np),
                    check=True, env=lammps_runs.environment())
     with open(log, encoding="utf-8") as f:
@@ -111,7 +112,7 @@ def main():
           f"{'bytes/atom':>10s}")
     for label, _, reference in VARIANTS:
         runs = [results[(rnd, label)] for rnd in range(args.rounds)]
-        rate = median([r["atoms"] * r["steps"] / r["loop"] / 1e6 for r in runs])
+        rate = median([r["atoms"] * r["steps"] / r["seconds"] / 1e6 for r in runs])
         pair = median([pair_time(r) / r["steps"] * 1e6 for r in runs])
         ratio = ""
         if reference:

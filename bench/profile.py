@@ -6,7 +6,9 @@ the benchmark packing under callgrind (valgrind --tool=callgrind
 --cache-sim=yes --branch-sim=yes), which counts events only inside the pair
 style's compute() and what it calls: instructions (Ir), data reads and writes
 (Dr, Dw), first-level and last-level data cache misses (D1mr + D1mw, DLmr +
-DLmw) and mispredicted conditional branches (Bcm).  Each variant runs at two
+DLmw) and mispredicted conditional branches (Bcm).  A run of 1 + STEPS steps
+minus a run of 1 step gives the events of STEPS plain force steps (the setup
+and the last step of a run also tally energy and virial).  Each variant runs at two
 neighbor skins: the touching pairs are the same, the non-touching neighbors
 differ, so that
 
@@ -21,7 +23,7 @@ two cache levels, by default those of the development machine's AMD EPYC (Zen 5:
 machine reports a 512 MiB L3, which would hide every miss); its counts do not
 depend on the machine's load, so this benchmark may share the cores.
 
-    bench/profile.py build/bench/packing.32k.data --steps 10
+    bench/profile.py build/bench/packing.32k.data --steps 5
 """
 
 import argparse
@@ -68,7 +70,7 @@ def counts(data, pair, steps, skin):
 
 
 def callgrind(data, pair, steps, skin, caches):
-    """events inside the pair's compute(), per compute() call (the steps and the setup)"""
+    """events inside the pair's compute() in a run of STEPS steps (and its setup)"""
     with tempfile.TemporaryDirectory() as folder:
         infile = os.path.join(folder, "in.profile")
         with open(infile, "w", encoding="utf-8") as handle:
@@ -80,8 +82,8 @@ def callgrind(data, pair, steps, skin, caches):
                    f"--toggle-collect={COLLECT}",
                    "--callgrind-out-file=callgrind.out.%p"]
         command += lammps_runs.command(["-in", infile, "-screen", "none", "-log", "none"])
-        run = subprocess.run(command, cwd=folder, env=lammps_runs.environment(), check=True,
-                             capture_output=True, text=True)
+        subprocess.run(command, cwd=folder, env=lammps_runs.environment(), check=True,
+                       capture_output=True)
         outputs = []
         for name in os.listdir(folder):
             if name.startswith("callgrind.out."):
@@ -95,15 +97,21 @@ def callgrind(data, pair, steps, skin, caches):
     events = {"Ir": raw["Ir"], "Dr": raw["Dr"], "Dw": raw["Dw"],
               "D1m": raw["D1mr"] + raw["D1mw"], "DLm": raw["DLmr"] + raw["DLmw"],
               "Bcm": raw["Bcm"]}
-    cache = re.findall(r"warning: (.*cache.*)$", run.stderr, re.M)
-    return {name: value / (steps + 1) for name, value in events.items()}, cache
+    return events
+
+
+def per_step(data, pair, steps, skin, caches):
+    """events of one plain force step: (1 + steps) steps minus 1 step"""
+    long_run = callgrind(data, pair, 1 + steps, skin, caches)
+    short_run = callgrind(data, pair, 1, skin, caches)
+    return {name: (long_run[name] - short_run[name]) / steps for name in EVENTS}
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("data")
-    parser.add_argument("--steps", type=int, default=10)
+    parser.add_argument("--steps", type=int, default=5)
     parser.add_argument("--skins", type=float, nargs=2, default=[0.1, 0.3])
     parser.add_argument("--variants", nargs="+", help="labels of pair_throughput.VARIANTS")
     parser.add_argument("--D1", default="49152,12,64", help="size,associativity,line of L1d")
@@ -112,19 +120,17 @@ def main():
     data = os.path.abspath(args.data)
     chosen = [v for v in pair_throughput.VARIANTS if not args.variants or v[0] in args.variants]
 
-    print(f"# callgrind, {args.steps} steps + setup, skins {args.skins[0]:g} and "
+    print(f"# callgrind, {args.steps} plain steps, skins {args.skins[0]:g} and "
           f"{args.skins[1]:g}, D1 {args.D1}, LL {args.LL}; events per touching contact and "
           "per non-touching neighbor; neighbors per grain of the half list at the larger skin")
     print(f"{'variant':42s} {'contacts/grain':>14s} {'neigh/grain':>11s} "
           + " ".join(f"{'touch ' + e:>10s}" for e in EVENTS) + " "
           + " ".join(f"{'gap ' + e:>8s}" for e in EVENTS))
-    cache_notes = set()
     for label, pair, _ in chosen:
         rows = []
         for skin in args.skins:
-            contacts, neighbors = counts(data, pair, args.steps, skin)
-            events, cache = callgrind(data, pair, args.steps, skin, (args.D1, args.LL))
-            cache_notes.update(cache)
+            contacts, neighbors = counts(data, pair, 1 + args.steps, skin)
+            events = per_step(data, pair, args.steps, skin, (args.D1, args.LL))
             rows.append((contacts, neighbors, events))
         (contacts, n_small, small), (_, n_large, large) = rows
         gap = {e: (large[e] - small[e]) / (n_large - n_small) for e in EVENTS}
@@ -133,8 +139,6 @@ def main():
         print(f"{label:42s} {2 * contacts / natoms:14.2f} {n_large / natoms:11.2f} "
               + " ".join(f"{touch[e]:10.1f}" for e in EVENTS) + " "
               + " ".join(f"{gap[e]:8.2f}" for e in EVENTS), flush=True)
-    for note in sorted(cache_notes):
-        print(f"# valgrind: {note}")
     return 0
 
 

@@ -540,6 +540,8 @@ void PairGranularRognon::compute(int eflag, int vflag)
                    atom->radius[i], atom->tag[i], maxrad[atom->type[i]], atom->type[i]);
   }
 
+  if (interacting.size() < (std::size_t) neighbor->oneatom) interacting.resize(neighbor->oneatom);
+
   static constexpr auto loops = make_contact_loops(std::make_index_sequence<32>());
   const int index = (any_cohesion << 4) | (any_tangential << 3) | (any_rolling << 2) |
       (any_twisting << 1) | (evflag ? 1 : 0);
@@ -547,19 +549,20 @@ void PairGranularRognon::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   force on I, its reaction on J unless J is a ghost whose owner adds it
+   force on I, its reaction on J unless J is a ghost whose owner adds it;
+   f is the flat force array (atom->f[0])
 ------------------------------------------------------------------------- */
 
-static inline void add_pair_force(double **f, int i, int j, double fx, double fy, double fz,
-                                  bool to_j)
+static GC_INLINE void add_pair_force(double *f, int i, int j, double fx, double fy, double fz,
+                                     bool to_j)
 {
-  f[i][0] += fx;
-  f[i][1] += fy;
-  f[i][2] += fz;
+  f[3 * i] += fx;
+  f[3 * i + 1] += fy;
+  f[3 * i + 2] += fz;
   if (to_j) {
-    f[j][0] -= fx;
-    f[j][1] -= fy;
-    f[j][2] -= fz;
+    f[3 * j] -= fx;
+    f[3 * j + 1] -= fy;
+    f[3 * j + 2] -= fz;
   }
 }
 
@@ -567,44 +570,62 @@ static inline void add_pair_force(double **f, int i, int j, double fx, double fy
    reduced mass of a pair; a grain of the fix freeze group is immovable
 ------------------------------------------------------------------------- */
 
-double PairGranularRognon::effective_mass(int i, int j) const
+static GC_INLINE double reduced_mass(double mi, double mj, int maski, int maskj, int freeze_bit)
 {
-  const double *rmass = atom->rmass;
-  if (freeze_group_bit) {
-    if (atom->mask[i] & freeze_group_bit) return rmass[j];
-    if (atom->mask[j] & freeze_group_bit) return rmass[i];
+  if (freeze_bit) {
+    if (maski & freeze_bit) return mj;
+    if (maskj & freeze_bit) return mi;
   }
-  return rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+  return mi * mj / (mi + mj);
+}
+
+// the per-atom array as one flat block (LAMMPS allocates it contiguously)
+template <typename T> static T *flat(T **array)
+{
+  return array ? array[0] : nullptr;
 }
 
 /* ----------------------------------------------------------------------
-   a touching pair (delta > 0): normal, overlap, contact radius, reduced
-   mass, relative velocity and the normal force F_ne + F_damp
+   a touching pair (delta > 0) of atoms I and J: normal, overlap, contact
+   radius, reduced mass, relative velocity and the normal force F_ne + F_damp
 ------------------------------------------------------------------------- */
 
 template <int COHESION>
-GC_INLINE void PairGranularRognon::touching_contact(int i, int j, const Param &p, double delx,
-                                                    double dely, double delz, double rsq,
-                                                    double radi, double radj, Contact &c) const
+GC_INLINE void PairGranularRognon::touching_contact(int i, int j, const Param &p, const double *del,
+                                                    double rsq, double radi, double radj,
+                                                    double meff, const double *vi, const double *vj,
+                                                    Contact &c) const
 {
   const double r = sqrt(rsq);
   if (r == 0.0)
     error->one(FLERR, "Pair granular/rognon: atoms {} and {} have coincident centres", atom->tag[i],
                atom->tag[j]);
   const double rinv = 1.0 / r;
-  c.n[0] = delx * rinv;
-  c.n[1] = dely * rinv;
-  c.n[2] = delz * rinv;
+  for (int d = 0; d < 3; d++) {
+    c.n[d] = del[d] * rinv;
+    c.vr[d] = vi[d] - vj[d];
+  }
   c.delta = radi + radj - r;
   c.reff = radi * radj / (radi + radj);
-  c.meff = effective_mass(i, j);
-  const double *vi = atom->v[i], *vj = atom->v[j];
-  for (int d = 0; d < 3; d++) c.vr[d] = vi[d] - vj[d];
+  c.meff = meff;
   normal_force<COHESION>(p, c);
 }
 
 /* ----------------------------------------------------------------------
-   the contact loop, specialised on the terms present
+   the contact loop, specialised on the terms present.
+
+   Two passes over the neighbors of each atom: the first, without branches,
+   lists those that touch it or are within cohesion range and clears the
+   springs of contacts that have opened; the second evaluates the listed
+   pairs in neighbor-list order (forces are added in the same order as in
+   one pass).  In a packing touching and non-touching neighbors alternate at
+   random, so a single pass mispredicts the touching test about once per
+   neighbor.
+
+   The per-atom arrays are read through flat restrict pointers and the
+   values of atom I are kept in locals: through atom->x[j] or this->atom
+   every value costs a second dependent load, repeated after each store
+   because the compiler must assume aliasing.
 ------------------------------------------------------------------------- */
 
 template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG>
@@ -612,16 +633,24 @@ void PairGranularRognon::eval()
 {
   constexpr bool HISTORY = SLIDING || ROLLING || TWISTING;
 
-  double **x = atom->x;
-  double **f = atom->f;
-  double **omega = atom->omega;
-  double **torque = atom->torque;
-  const double *radius = atom->radius;
-  const int *type = atom->type;
+  const double *_noalias const x = flat(atom->x);
+  const double *_noalias const v = flat(atom->v);
+  const double *_noalias const omega = flat(atom->omega);
+  double *_noalias const f = flat(atom->f);
+  double *_noalias const torque = flat(atom->torque);
+  const double *_noalias const radius = atom->radius;
+  const double *_noalias const rmass = atom->rmass;
+  const int *_noalias const type = atom->type;
+  const int *_noalias const mask = atom->mask;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
+  const int freeze_bit = freeze_group_bit;
   const double *special_lj = force->special_lj;
   const bool history_update = (update->setupflag == 0);
+  const int record = size_history;
+  const HistoryLayout springs = layout;
+  const double timestep = dt;
+  int *_noalias const listed = interacting.data();
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -636,67 +665,85 @@ void PairGranularRognon::eval()
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const double radi = radius[i];
+    const double xi[3] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
+    const double vi[3] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+    const double radi = radius[i], mi = rmass[i];
+    const int maski = mask[i];
     const Param *parami = param[type[i]];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     int *touch = HISTORY ? firsttouch[i] : nullptr;
     double *allhistory = HISTORY ? firsthistory[i] : nullptr;
 
+    // pass 1: which neighbors interact
+    int nlisted = 0;
     for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double delx = xi[0] - x[3 * j], dely = xi[1] - x[3 * j + 1];
+      const double delz = xi[2] - x[3 * j + 2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const double radsum = radi + radius[j];
+      const bool touching = rsq < radsum * radsum;
+      bool interacts = touching;
+      if (COHESION) {
+        const double reach = radsum + parami[type[j]].range;
+        interacts = rsq < reach * reach;
+      }
+      listed[nlisted] = jj;
+      nlisted += interacts ? 1 : 0;
+      // friction springs are gone when a contact opens (rare: worth a branch)
+      if (HISTORY && (touch[jj] & !touching)) {
+        touch[jj] = 0;
+        double *history = &allhistory[record * jj];
+        for (int k = 0; k < record; k++) history[k] = 0.0;
+      }
+    }
+
+    // pass 2: forces of the interacting pairs
+    for (int kk = 0; kk < nlisted; kk++) {
+      const int jj = listed[kk];
       int j = jlist[jj];
       if (special_lj[sbmask(j)] == 0.0) continue;
       j &= NEIGHMASK;
 
-      const double delx = xi - x[j][0];
-      const double dely = yi - x[j][1];
-      const double delz = zi - x[j][2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
+      const double del[3] = {xi[0] - x[3 * j], xi[1] - x[3 * j + 1], xi[2] - x[3 * j + 2]};
+      const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
       const double radj = radius[j];
       const double radsum = radi + radj;
       const Param &p = parami[type[j]];
+      const bool to_j = newton_pair || (j < nlocal);
 
-      if (rsq >= radsum * radsum) {
-        // not touching: friction springs are gone, cohesion may reach across the gap
-        if (HISTORY && touch[jj]) {
-          touch[jj] = 0;
-          double *history = &allhistory[size_history * jj];
-          for (int k = 0; k < size_history; k++) history[k] = 0.0;
-        }
-        if (COHESION) {
-          const double reach = radsum + p.range;
-          if (rsq < reach * reach) {
-            const double r = sqrt(rsq);
-            const double delta = radsum - r;
-            const double fscale = rognon_gap_force(p.fc, p.range, delta) / r;
-            const double fx = delx * fscale, fy = dely * fscale, fz = delz * fscale;
-            add_pair_force(f, i, j, fx, fy, fz, newton_pair || (j < nlocal));
-            if (EVFLAG) {
-              if (eflag_either) evdwl = rognon_gap_energy(p.fc, p.range, delta);
-              ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
-            }
-          }
+      if (COHESION && (rsq >= radsum * radsum)) {
+        // cohesion across the gap
+        const double r = sqrt(rsq);
+        const double delta = radsum - r;
+        const double fscale = rognon_gap_force(p.fc, p.range, delta) / r;
+        const double fx = del[0] * fscale, fy = del[1] * fscale, fz = del[2] * fscale;
+        add_pair_force(f, i, j, fx, fy, fz, to_j);
+        if (EVFLAG) {
+          if (eflag_either) evdwl = rognon_gap_energy(p.fc, p.range, delta);
+          ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, del[0], del[1], del[2]);
         }
         continue;
       }
 
       Contact c;
-      touching_contact<COHESION>(i, j, p, delx, dely, delz, rsq, radi, radj, c);
+      touching_contact<COHESION>(i, j, p, del, rsq, radi, radj,
+                                 reduced_mass(mi, rmass[j], maski, mask[j], freeze_bit), vi,
+                                 &v[3 * j], c);
       double *history = nullptr;
       if (HISTORY) {
         touch[jj] = 1;
-        history = &allhistory[size_history * jj];
+        history = &allhistory[record * jj];
       }
       ContactForces out;
-      contact_forces<SLIDING, ROLLING, TWISTING>(p, c, radi, radj, omega[i], omega[j], history,
-                                                 layout, dt, history_update, out);
+      contact_forces<SLIDING, ROLLING, TWISTING>(p, c, radi, radj, &omega[3 * i], &omega[3 * j],
+                                                 history, springs, timestep, history_update, out);
       const double fx = out.force[0], fy = out.force[1], fz = out.force[2];
-      const bool to_j = newton_pair || (j < nlocal);
       if (HISTORY) {
-        for (int d = 0; d < 3; d++) torque[i][d] += out.torque_i[d];
+        for (int d = 0; d < 3; d++) torque[3 * i + d] += out.torque_i[d];
         if (to_j)
-          for (int d = 0; d < 3; d++) torque[j][d] += out.torque_j[d];
+          for (int d = 0; d < 3; d++) torque[3 * j + d] += out.torque_j[d];
         // a contact with a ghost is seen by both owners: each counts half
         const double weight = to_j ? 1.0 : 0.5;
         if (ROLLING && p.rolling) {
@@ -715,7 +762,7 @@ void PairGranularRognon::eval()
         if (eflag_either)
           evdwl = COHESION ? rognon_contact_energy(p.kn, c.a, c.delta, p.fc, p.range)
                            : 0.4 * p.kn * c.a * c.delta * c.delta;
-        ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
+        ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, del[0], del[1], del[2]);
       }
     }
   }
@@ -944,9 +991,11 @@ double PairGranularRognon::single(int i, int j, int itype, int jtype, double rsq
   }
   double **x = atom->x;
   double **omega = atom->omega;
+  const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+  const double meff =
+      reduced_mass(atom->rmass[i], atom->rmass[j], atom->mask[i], atom->mask[j], freeze_group_bit);
   Contact c;
-  touching_contact<1>(i, j, p, x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2], rsq, radi,
-                      radj, c);
+  touching_contact<1>(i, j, p, del, rsq, radi, radj, meff, atom->v[i], atom->v[j], c);
   fforce = c.fntot / r;
   svector[5] = fabs(c.fntot + p.fn0_shift);
 

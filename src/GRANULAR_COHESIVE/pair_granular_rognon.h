@@ -16,6 +16,7 @@ PairStyle(granular/rognon,PairGranularRognon);
 
 #include <array>
 #include <utility>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -76,6 +77,10 @@ class PairGranularRognon : public Pair {
 
   int neighprev;    // search start for single()
 
+  // the neighbors of one atom that touch it or feel its cohesion: indices
+  // into its neighbor list, found in a first pass without branches
+  std::vector<int> interacting;
+
   void allocate();
   void mix_param(int, int);
   void update_pair_flags();
@@ -95,11 +100,10 @@ class PairGranularRognon : public Pair {
   }
   // geometry and kinematics of a touching pair, then its normal force
   template <int COHESION>
-  inline void touching_contact(int i, int j, const Param &p, double delx, double dely, double delz,
-                               double rsq, double radi, double radj,
-                               GranularCohesive::Contact &c) const;
+  inline void touching_contact(int i, int j, const Param &p, const double *del, double rsq,
+                               double radi, double radj, double meff, const double *vi,
+                               const double *vj, GranularCohesive::Contact &c) const;
   int find_neighbor_index(int, int);
-  inline double effective_mass(int, int) const;
 };
 
 }    // namespace LAMMPS_NS
