@@ -53,12 +53,23 @@ VARIANTS = [
 ]
 
 
-def make_input(data, steps, rounds):
+def make_input(data, steps, rounds, variants):
     lines = []
     for rnd in range(rounds):
-        for label, pair, _ in VARIANTS:
+        for label, pair, _ in variants:
             lines += variant_input(data, steps, rnd, label, pair)
     return "\n".join(lines) + "\n"
+
+
+def chosen_variants(labels):
+    """the variants named (all if none), with the stock styles they are compared with"""
+    if not labels:
+        return VARIANTS
+    unknown = set(labels) - {label for label, _, _ in VARIANTS}
+    if unknown:
+        raise SystemExit(f"pair_throughput.py: unknown variants {sorted(unknown)}")
+    wanted = set(labels) | {ref for label, _, ref in VARIANTS if label in labels and ref}
+    return [variant for variant in VARIANTS if variant[0] in wanted]
 
 
 def variant_input(data, steps, rnd, label, pair):
@@ -92,14 +103,17 @@ def main():
     parser.add_argument("--steps", type=int, default=1000)
     parser.add_argument("--np", type=int, default=1)
     parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--variants", nargs="+", metavar="LABEL",
+                        help="only these (and the stock styles they are compared with)")
     parser.add_argument("--log", help="LAMMPS log (default build/bench/log.pair_throughput.npN)")
     args = parser.parse_args()
+    variants = chosen_variants(args.variants)
 
     work = os.path.join(ROOT, "build", "bench")
     os.makedirs(work, exist_ok=True)
     infile = os.path.join(work, "in.pair_throughput")
     with open(infile, "w") as f:
-        f.write(make_input(os.path.abspath(args.data), args.steps, args.rounds))
+        f.write(make_input(os.path.abspath(args.data), args.steps, args.rounds, variants))
     log = args.log or os.path.join(work, f"log.pair_throughput.np{args.np}")
     subprocess.run(lammps_runs.command(["-in", infile, "-log", log, "-screen", "none"], args.np),
                    check=True, env=lammps_runs.environment())
@@ -110,7 +124,7 @@ def main():
           f"data {os.path.basename(args.data)}, medians over the rounds")
     print(f"{'variant':42s} {'Matom-step/s':>12s} {'Pair us/step':>12s} {'Pair ratio':>10s} "
           f"{'bytes/atom':>10s}")
-    for label, _, reference in VARIANTS:
+    for label, _, reference in variants:
         runs = [results[(rnd, label)] for rnd in range(args.rounds)]
         rate = median([r["atoms"] * r["steps"] / r["seconds"] / 1e6 for r in runs])
         pair = median([pair_time(r) / r["steps"] * 1e6 for r in runs])
