@@ -549,20 +549,19 @@ void PairGranularRognon::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   force on I, its reaction on J unless J is a ghost whose owner adds it;
-   f is the flat force array (atom->f[0])
+   force on I, its reaction on J unless J is a ghost whose owner adds it
 ------------------------------------------------------------------------- */
 
-static GC_INLINE void add_pair_force(double *f, int i, int j, double fx, double fy, double fz,
+static GC_INLINE void add_pair_force(double **f, int i, int j, double fx, double fy, double fz,
                                      bool to_j)
 {
-  f[3 * i] += fx;
-  f[3 * i + 1] += fy;
-  f[3 * i + 2] += fz;
+  f[i][0] += fx;
+  f[i][1] += fy;
+  f[i][2] += fz;
   if (to_j) {
-    f[3 * j] -= fx;
-    f[3 * j + 1] -= fy;
-    f[3 * j + 2] -= fz;
+    f[j][0] -= fx;
+    f[j][1] -= fy;
+    f[j][2] -= fz;
   }
 }
 
@@ -577,12 +576,6 @@ static GC_INLINE double reduced_mass(double mi, double mj, int maski, int maskj,
     if (maskj & freeze_bit) return mi;
   }
   return mi * mj / (mi + mj);
-}
-
-// the per-atom array as one flat block (LAMMPS allocates it contiguously)
-template <typename T> static T *flat(T **array)
-{
-  return array ? array[0] : nullptr;
 }
 
 /* ----------------------------------------------------------------------
@@ -620,12 +613,9 @@ GC_INLINE void PairGranularRognon::touching_contact(int i, int j, const Param &p
    pairs in neighbor-list order (forces are added in the same order as in
    one pass).  In a packing touching and non-touching neighbors alternate at
    random, so a single pass mispredicts the touching test about once per
-   neighbor.
-
-   The per-atom arrays are read through flat restrict pointers and the
-   values of atom I are kept in locals: through atom->x[j] or this->atom
-   every value costs a second dependent load, repeated after each store
-   because the compiler must assume aliasing.
+   neighbor.  Everything the loop reads of the pair style and of atom I is
+   copied to locals first: members and atom->... would be reloaded after
+   every store, since the compiler must assume they alias the force arrays.
 ------------------------------------------------------------------------- */
 
 template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG>
@@ -633,11 +623,11 @@ void PairGranularRognon::eval()
 {
   constexpr bool HISTORY = SLIDING || ROLLING || TWISTING;
 
-  const double *_noalias const x = flat(atom->x);
-  const double *_noalias const v = flat(atom->v);
-  const double *_noalias const omega = flat(atom->omega);
-  double *_noalias const f = flat(atom->f);
-  double *_noalias const torque = flat(atom->torque);
+  double **x = atom->x;
+  double **v = atom->v;
+  double **omega = atom->omega;
+  double **f = atom->f;
+  double **torque = atom->torque;
   const double *_noalias const radius = atom->radius;
   const double *_noalias const rmass = atom->rmass;
   const int *_noalias const type = atom->type;
@@ -665,8 +655,8 @@ void PairGranularRognon::eval()
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const double xi[3] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
-    const double vi[3] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+    const double xi[3] = {x[i][0], x[i][1], x[i][2]};
+    const double vi[3] = {v[i][0], v[i][1], v[i][2]};
     const double radi = radius[i], mi = rmass[i];
     const int maski = mask[i];
     const Param *parami = param[type[i]];
@@ -679,8 +669,8 @@ void PairGranularRognon::eval()
     int nlisted = 0;
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xi[0] - x[3 * j], dely = xi[1] - x[3 * j + 1];
-      const double delz = xi[2] - x[3 * j + 2];
+      const double delx = xi[0] - x[j][0], dely = xi[1] - x[j][1];
+      const double delz = xi[2] - x[j][2];
       const double rsq = delx * delx + dely * dely + delz * delz;
       const double radsum = radi + radius[j];
       const bool touching = rsq < radsum * radsum;
@@ -706,7 +696,7 @@ void PairGranularRognon::eval()
       if (special_lj[sbmask(j)] == 0.0) continue;
       j &= NEIGHMASK;
 
-      const double del[3] = {xi[0] - x[3 * j], xi[1] - x[3 * j + 1], xi[2] - x[3 * j + 2]};
+      const double del[3] = {xi[0] - x[j][0], xi[1] - x[j][1], xi[2] - x[j][2]};
       const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
       const double radj = radius[j];
       const double radsum = radi + radj;
@@ -729,21 +719,21 @@ void PairGranularRognon::eval()
 
       Contact c;
       touching_contact<COHESION>(i, j, p, del, rsq, radi, radj,
-                                 reduced_mass(mi, rmass[j], maski, mask[j], freeze_bit), vi,
-                                 &v[3 * j], c);
+                                 reduced_mass(mi, rmass[j], maski, mask[j], freeze_bit), vi, v[j],
+                                 c);
       double *history = nullptr;
       if (HISTORY) {
         touch[jj] = 1;
         history = &allhistory[record * jj];
       }
       ContactForces out;
-      contact_forces<SLIDING, ROLLING, TWISTING>(p, c, radi, radj, &omega[3 * i], &omega[3 * j],
-                                                 history, springs, timestep, history_update, out);
+      contact_forces<SLIDING, ROLLING, TWISTING>(p, c, radi, radj, omega[i], omega[j], history,
+                                                 springs, timestep, history_update, out);
       const double fx = out.force[0], fy = out.force[1], fz = out.force[2];
       if (HISTORY) {
-        for (int d = 0; d < 3; d++) torque[3 * i + d] += out.torque_i[d];
+        for (int d = 0; d < 3; d++) torque[i][d] += out.torque_i[d];
         if (to_j)
-          for (int d = 0; d < 3; d++) torque[3 * j + d] += out.torque_j[d];
+          for (int d = 0; d < 3; d++) torque[j][d] += out.torque_j[d];
         // a contact with a ghost is seen by both owners: each counts half
         const double weight = to_j ? 1.0 : 0.5;
         if (ROLLING && p.rolling) {
