@@ -1023,5 +1023,6 @@ double PairGranularRognon::single(int i, int j, int itype, int jtype, double rsq
 double PairGranularRognon::memory_usage()
 {
   const int n = atom->ntypes + 1;
-  return (double) n * n * (sizeof(Param) + sizeof(int) + sizeof(double));
+  return (double) n * n * (sizeof(Param) + sizeof(int) + sizeof(double)) +
+      (double) interacting.capacity() * sizeof(int);
 }
