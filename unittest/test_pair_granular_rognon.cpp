@@ -180,6 +180,35 @@ TEST(SingleContact, TangentialSpringGrowsThenSaturatesAtTheCoulombLimit)
   }
 }
 
+// a contact that opens loses its spring, also while the pair stays in the
+// neighbor list and, with cohesion, still interacts across the gap: closing
+// it again gives the force of a fresh contact
+TEST(SingleContact, ReopenedContactStartsWithoutSpring)
+{
+  const double vt = 0.02;    // the spring stays below the Coulomb limit
+  for (const char *cohesion : {"", "cohesion 0.01 0.1"}) {
+    const std::string model = fmt::format("pair_style granular/rognon\n"
+                                          "pair_coeff * * kn 1000 damp 50 {} tangential 285.7 0.5 "
+                                          "0.5\nvelocity all set 0.0 0.0 0.0\n"
+                                          "set atom 2 vy {}\n",
+                                          cohesion, -vt);
+    Lammps fresh;
+    fresh.commands(two_grains(1.0, 1.0, 0.99) + model + "run 1 post no");
+    Lammps reopened;
+    reopened.commands(two_grains(1.0, 1.0, 0.99) + model + "run 20 post no");
+    const double loaded = reopened.gather("f")[1];
+    // apart by a gap of 0.05: still in the neighbor list (cutoff 1 + skin 0.3), its
+    // record carried over by the list rebuild of the run's setup, within cohesion range
+    reopened.commands("set atom 2 x 1.05\nrun 1 post no");
+    if (*cohesion) EXPECT_GT(reopened.gather("f")[0], 0.0) << "cohesion across the gap";
+    reopened.commands("set atom 2 x 0.99\nrun 1 post no");
+    const auto f = reopened.gather("f"), f_fresh = fresh.gather("f");
+    EXPECT_DOUBLE_EQ(f[1], f_fresh[1]) << cohesion;
+    EXPECT_DOUBLE_EQ(f[0], f_fresh[0]) << cohesion;
+    EXPECT_GT(std::fabs(loaded), 1.5 * std::fabs(f_fresh[1])) << "a spring that could be lost";
+  }
+}
+
 // single() (compute pair/local) against the forces and torques of the loop,
 // for a contact with sliding, rolling and twisting springs
 TEST(SingleContact, SingleReportsTheLoopsForcesWithEveryFrictionTerm)
