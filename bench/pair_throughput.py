@@ -61,25 +61,33 @@ def make_input(data, steps, rounds, variants):
     return "\n".join(lines) + "\n"
 
 
-def chosen_variants(labels):
+def chosen_variants(labels, with_references=True):
     """the variants named (all if none), with the stock styles they are compared with"""
     if not labels:
         return VARIANTS
     unknown = set(labels) - {label for label, _, _ in VARIANTS}
     if unknown:
-        raise SystemExit(f"pair_throughput.py: unknown variants {sorted(unknown)}")
-    wanted = set(labels) | {ref for label, _, ref in VARIANTS if label in labels and ref}
+        raise SystemExit(f"unknown variants {sorted(unknown)}")
+    wanted = set(labels)
+    if with_references:
+        wanted |= {ref for label, _, ref in VARIANTS if label in labels and ref}
     return [variant for variant in VARIANTS if variant[0] in wanted]
 
 
-def variant_input(data, steps, rnd, label, pair):
+def initial_state(data, pair, skin=None):
+    """input lines: the packing with small random velocities and spins, the pair, nve/sphere"""
+    neighbor = [f"neighbor {skin} bin"] if skin is not None else []
     return [
-        "clear", f'print "VARIANT {rnd} {label}"', "units lj", "atom_style sphere",
-        "atom_modify map array", "comm_modify vel yes", f"read_data {data}", pair,
-        "velocity all create 1e-4 8271 loop geom", "variable wx atom 0.01*sin(17.0*x+3.0*y)",
-        "set group all omega v_wx v_wx v_wx", "fix integrate all nve/sphere", "timestep 0.005",
-        "thermo 0", "run 100 post no", f"run {steps}"
+        "units lj", "atom_style sphere", "atom_modify map array", "comm_modify vel yes",
+        f"read_data {data}", *neighbor, pair, "velocity all create 1e-4 8271 loop geom",
+        "variable wx atom 0.01*sin(17.0*x+3.0*y)", "set group all omega v_wx v_wx v_wx",
+        "fix integrate all nve/sphere", "timestep 0.005", "thermo 0"
     ]
+
+
+def variant_input(data, steps, rnd, label, pair):
+    return (["clear", f'print "VARIANT {rnd} {label}"'] + initial_state(data, pair)
+            + ["run 100 post no", f"run {steps}"])
 
 
 def parse(log):

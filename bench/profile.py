@@ -44,12 +44,7 @@ COLLECT = "*Pair*::compute(int, int)"
 
 
 def variant_input(data, pair, steps, skin, counts):
-    lines = ["units lj", "atom_style sphere", "atom_modify map array", "comm_modify vel yes",
-             f"read_data {data}", f"neighbor {skin} bin", pair,
-             "velocity all create 1e-4 8271 loop geom",
-             "variable wx atom 0.01*sin(17.0*x+3.0*y)", "set group all omega v_wx v_wx v_wx",
-             "fix integrate all nve/sphere", "timestep 0.005", "thermo 0",
-             f"run {steps} post no"]
+    lines = pair_throughput.initial_state(data, pair, skin) + [f"run {steps} post no"]
     if counts:
         lines += ["compute z all contact/atom", "compute zsum all reduce sum c_z",
                   "thermo_style custom step c_zsum", "run 0",
@@ -118,7 +113,9 @@ def main():
     parser.add_argument("--LL", default="33554432,16,64", help="the same of the last level")
     args = parser.parse_args()
     data = os.path.abspath(args.data)
-    chosen = [v for v in pair_throughput.VARIANTS if not args.variants or v[0] in args.variants]
+    chosen = pair_throughput.chosen_variants(args.variants, with_references=False)
+    with open(data, encoding="utf-8") as handle:
+        natoms = int(re.search(r"(\d+) atoms", handle.read(4096))[1])
 
     print(f"# callgrind, {args.steps} plain steps, skins {args.skins[0]:g} and "
           f"{args.skins[1]:g}, D1 {args.D1}, LL {args.LL}; events per touching contact and "
@@ -135,7 +132,6 @@ def main():
         (contacts, n_small, small), (_, n_large, large) = rows
         gap = {e: (large[e] - small[e]) / (n_large - n_small) for e in EVENTS}
         touch = {e: (small[e] - gap[e] * (n_small - contacts)) / contacts for e in EVENTS}
-        natoms = int(re.search(r"(\d+) atoms", open(data, encoding="utf-8").read(4096))[1])
         print(f"{label:42s} {2 * contacts / natoms:14.2f} {n_large / natoms:11.2f} "
               + " ".join(f"{touch[e]:10.1f}" for e in EVENTS) + " "
               + " ".join(f"{gap[e]:8.2f}" for e in EVENTS), flush=True)

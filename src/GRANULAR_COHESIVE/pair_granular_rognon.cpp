@@ -309,6 +309,8 @@ void PairGranularRognon::init_style()
     error->all(FLERR, "Pair style granular/rognon requires comm_modify vel yes");
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, "Pair style granular/rognon does not support run_style respa");
+  // the pass-1 list of the contact loop: no neighbor list is longer than neigh_modify one
+  interacting.resize(neighbor->oneatom);
   for (int m = 1; m < 4; m++) {
     const double factor = force->special_lj[m];
     if ((factor != 0.0) && (factor != 1.0))
@@ -539,8 +541,6 @@ void PairGranularRognon::compute(int eflag, int vflag)
                    "type {} at the start of the run",
                    atom->radius[i], atom->tag[i], maxrad[atom->type[i]], atom->type[i]);
   }
-
-  if (interacting.size() < (std::size_t) neighbor->oneatom) interacting.resize(neighbor->oneatom);
 
   static constexpr auto loops = make_contact_loops(std::make_index_sequence<32>());
   const int index = (any_cohesion << 4) | (any_tangential << 3) | (any_rolling << 2) |
