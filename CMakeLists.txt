@@ -24,9 +24,20 @@ file(GLOB GC_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/GRANULAR_COHESI
 add_library(granularcohesiveplugin MODULE ${GC_SOURCES})
 target_include_directories(granularcohesiveplugin PRIVATE ${PROJECT_SOURCE_DIR}/src/GRANULAR_COHESIVE)
 target_link_libraries(granularcohesiveplugin PRIVATE lammps)
-# the structure factor uses FFTW directly, so LAMMPS needs no KSPACE package
+# the structure factor uses FFTW directly, so LAMMPS needs no KSPACE package;
+# with MPI it transforms in parallel with FFTW's MPI interface (libfftw3-mpi)
 find_package(FFTW3 REQUIRED)
 target_link_libraries(granularcohesiveplugin PRIVATE FFTW3::FFTW3)
+if(BUILD_MPI)
+  find_library(FFTW3_MPI_LIBRARY NAMES fftw3_mpi HINTS ${PC_FFTW3_LIBRARY_DIRS})
+  find_path(FFTW3_MPI_INCLUDE_DIR fftw3-mpi.h HINTS ${FFTW3_INCLUDE_DIRS})
+  if(NOT FFTW3_MPI_LIBRARY OR NOT FFTW3_MPI_INCLUDE_DIR)
+    message(FATAL_ERROR "An MPI build needs FFTW's MPI interface (Debian: libfftw3-mpi-dev)")
+  endif()
+  target_include_directories(granularcohesiveplugin PRIVATE ${FFTW3_MPI_INCLUDE_DIR})
+  target_link_libraries(granularcohesiveplugin PRIVATE ${FFTW3_MPI_LIBRARY})
+  target_compile_definitions(granularcohesiveplugin PRIVATE GC_FFTW_MPI)
+endif()
 # inline the contact helpers into the specialised loops: without this, -fPIC
 # code keeps every out-of-line member callable from outside (interposable)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

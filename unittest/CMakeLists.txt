@@ -89,6 +89,7 @@ add_lammps_test(test_compute_structure_factor)
 register_lammps_test(test_compute_structure_factor 1)
 register_lammps_test(test_compute_structure_factor 2)
 register_lammps_test(test_compute_structure_factor 4)
+register_lammps_test(test_compute_structure_factor 8)
 
 # LAMMPS' YAML harness, inputs in force-styles/.  The fix-timestep driver of
 # LAMMPS trees before 2026 hard-wires its molecular test system: our fix

@@ -1,10 +1,11 @@
 /* ----------------------------------------------------------------------
    GRANULAR_COHESIVE: compute structure/factor against the direct sum
-   |sum_j exp(i q.x_j)|^2 / N on the same shells.  Runs on 1, 2, 4 ranks.
+   |sum_j exp(i q.x_j)|^2 / N on the same shells.  Runs on 1, 2, 4, 8 ranks.
 ------------------------------------------------------------------------- */
 
 #include "lammps_test_util.h"
 
+#include "atom.h"
 #include "compute.h"
 #include "domain.h"
 #include "modify.h"
@@ -72,11 +73,24 @@ Shells direct_shells(const std::vector<double> &x, const double *prd, int nbins)
   return out;
 }
 
-std::string box(double L)
+std::string box(double lx, double ly, double lz)
 {
   return fmt::format("units lj\natom_style sphere\natom_modify map array\n"
-                     "region box block 0 {0} 0 {0} 0 {0}\ncreate_box 1 box\n",
-                     L);
+                     "region box block 0 {} 0 {} 0 {}\ncreate_box 1 box\n",
+                     lx, ly, lz);
+}
+
+std::string box(double L)
+{
+  return box(L, L, L);
+}
+
+double largest_relative_difference(const Shells &fft, const Shells &direct)
+{
+  double worst = 0.0;
+  for (std::size_t b = 0; b < fft.q.size(); b++)
+    worst = std::max(worst, std::fabs(fft.s[b] / direct.s[b] - 1.0));
+  return worst;
 }
 
 }    // namespace
@@ -128,6 +142,87 @@ TEST(StructureFactor, IdealGasMatchesTheDirectSum)
   EXPECT_NEAR(mean, 1.0, 0.1);
 }
 
+// a 12 x 8 x 6 box: 48 x 32 x 24 grid points, the shells of 2 pi / 12
+TEST(StructureFactor, NonCubicBoxMatchesTheDirectSum)
+{
+  Lammps lmp;
+  lmp.commands(box(12, 8, 6) +
+               "create_atoms 1 random 1500 5 NULL\n"
+               "compute sq all structure/factor grid 48\nrun 0 post no");
+  auto fft = fft_shells(lmp, "sq");
+  auto direct = direct_shells(lmp.gather("x"), lmp->domain->prd, fft.q.size());
+  ASSERT_EQ(fft.q.size(), 6u);    // pi 48 / 12 / 4 = pi over 2 pi / 12
+  for (std::size_t b = 0; b < fft.q.size(); b++) {
+    EXPECT_DOUBLE_EQ(fft.count[b], direct.count[b]) << "shell " << b;
+    EXPECT_NEAR(fft.q[b], direct.q[b], 1e-12);
+    EXPECT_NEAR(fft.s[b], direct.s[b], 0.02 * direct.s[b]) << "shell " << b;
+  }
+  if (GcTest::comm_rank() == 0)
+    fmt::print("non-cubic box: largest relative difference {:.3g}\n",
+               largest_relative_difference(fft, direct));
+}
+
+// between reneighborings atoms leave their subdomain (here by up to 2.5, far
+// beyond a skin) and the box changes: the bricks follow them
+TEST(StructureFactor, AtomsOutsideTheirSubdomainAndAChangedBox)
+{
+  Lammps lmp;
+  lmp.commands(box(10) +
+               "create_atoms 1 random 1000 17 NULL\n"
+               "compute sq all structure/factor grid 32\nrun 0 post no");
+  auto before = fft_shells(lmp, "sq");
+  double **x = lmp->atom->x;
+  for (int i = 0; i < lmp->atom->nlocal; i++)
+    for (int d = 0; d < 3; d++) x[i][d] += 2.5 * std::sin(1.7 * lmp->atom->tag[i] + d);
+  auto moved = fft_shells(lmp, "sq");
+  auto direct = direct_shells(lmp.gather("x"), lmp->domain->prd, moved.q.size());
+  EXPECT_LT(largest_relative_difference(moved, direct), 0.02);
+  EXPECT_GT(largest_relative_difference(moved, before), 0.02);    // the move changed S(q)
+
+  lmp.commands("change_box all x final 0 9 y final 0 9 z final 0 9 remap units box");
+  auto shrunk = fft_shells(lmp, "sq");
+  direct = direct_shells(lmp.gather("x"), lmp->domain->prd, shrunk.q.size());
+  EXPECT_LT(largest_relative_difference(shrunk, direct), 0.02);
+}
+
+TEST(StructureFactor, EmptyGroupGivesEmptyShells)
+{
+  Lammps lmp;
+  lmp.commands(box(6) +
+               "create_atoms 1 random 100 3 NULL\ngroup none empty\n"
+               "compute sq none structure/factor grid 16\nrun 0 post no");
+  auto fft = fft_shells(lmp, "sq");
+  for (std::size_t b = 0; b < fft.q.size(); b++) {
+    EXPECT_EQ(fft.s[b], 0.0);
+    EXPECT_EQ(fft.count[b], 0.0);
+  }
+}
+
+// memory per rank falls with the rank count (the grid is distributed);
+// ghost planes and message buffers add to 1/P of the one-rank memory
+TEST(StructureFactor, MemoryPerRankShrinksWithRanks)
+{
+  auto largest_memory = [](MPI_Comm comm) {
+    Lammps lmp(comm);
+    lmp.commands(box(16) +
+                 "create_atoms 1 random 4000 9 NULL\n"
+                 "compute sq all structure/factor grid 64\nrun 0 post no");
+    auto *compute = lmp->modify->get_compute_by_id("sq");
+    compute->compute_array();
+    double mine = compute->memory_usage(), largest = 0.0;
+    MPI_Allreduce(&mine, &largest, 1, MPI_DOUBLE, MPI_MAX, comm);
+    return largest;
+  };
+  const double serial = largest_memory(GcTest::one_rank());
+  const double parallel = largest_memory(MPI_COMM_WORLD);
+  const int nprocs = GcTest::comm_size();
+  EXPECT_GT(serial, 3.0 * 8 * 64 * 64 * 64);    // brick, slab and its spectrum
+  EXPECT_LE(parallel, serial * (1.0 / nprocs + 0.3));
+  if (GcTest::comm_rank() == 0)
+    fmt::print("memory per rank: {:.2f} MiB on 1 rank, {:.2f} MiB on {} ranks\n",
+               serial / 1048576.0, parallel / 1048576.0, nprocs);
+}
+
 TEST(StructureFactor, SameOnEveryRankCount)
 {
   std::vector<double> serial;
@@ -153,6 +248,7 @@ TEST(StructureFactor, BadInputIsNamed)
       {"compute sq all structure/factor grid 7", "grid must be even"},
       {"compute sq all structure/factor grid 2", "grid must be even"},
       {"compute sq all structure/factor qmax -1", "qmax must be > 0"},
+      {"compute sq all structure/factor grid 8 qmax 5", "qmax 5 exceeds the grid's Nyquist"},
       {"compute sq all structure/factor wavy 3", "wavy"},
       {"compute sq all structure/factor grid", "grid"},
   };
