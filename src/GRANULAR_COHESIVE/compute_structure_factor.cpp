@@ -58,8 +58,8 @@ static int wrap(int m, int n)
 
 ComputeStructureFactor::ComputeStructureFactor(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), ngrid{32, 32, 32}, qmax_user(0.0), nbins(0), slab_lo(0), slab_n(0),
-    nxpad(0), slab(nullptr), spectrum(nullptr), spectrum_size(0), plan(nullptr),
-    brick_lo{0, 0, 0}, brick_hi{-1, -1, -1}
+    nxpad(0), slab(nullptr), spectrum(nullptr), spectrum_size(0),
+    plan(nullptr), brick_lo{0, 0, 0}, brick_hi{-1, -1, -1}
 {
   int nlongest = 32;
   int iarg = 3;
@@ -148,8 +148,8 @@ void ComputeStructureFactor::setup_fft()
 #else
   const int n[3] = {ngrid[2], ngrid[1], ngrid[0]};
   const int padded[3] = {ngrid[2], ngrid[1], static_cast<int>(nxpad)};
-  plan = fftw_plan_many_dft_r2c(3, n, 1, slab, padded, 1, 0, spectrum, nullptr, 1, 0,
-                                FFTW_ESTIMATE);
+  plan =
+      fftw_plan_many_dft_r2c(3, n, 1, slab, padded, 1, 0, spectrum, nullptr, 1, 0, FFTW_ESTIMATE);
 #endif
   if (!plan) error->all(FLERR, "Compute structure/factor: FFTW could not plan the transform");
 
@@ -189,9 +189,9 @@ void ComputeStructureFactor::spread_on_brick()
 
   Grid3d grid(lmp, world, ngrid[0], ngrid[1], ngrid[2]);
   grid.set_distance(outside);
-  grid.set_shift_grid(0.0);          // grid point k sits at boxlo + k h
-  grid.set_shift_atom(0.5, 0.5);     // an atom belongs to its nearest grid point
-  grid.set_stencil_atom(1, 1);       // and reaches one point either side
+  grid.set_shift_grid(0.0);         // grid point k sits at boxlo + k h
+  grid.set_shift_atom(0.5, 0.5);    // an atom belongs to its nearest grid point
+  grid.set_stencil_atom(1, 1);      // and reaches one point either side
   int owned[6];
   grid.setup_grid(owned[0], owned[1], owned[2], owned[3], owned[4], owned[5], brick_lo[0],
                   brick_hi[0], brick_lo[1], brick_hi[1], brick_lo[2], brick_hi[2]);
@@ -250,8 +250,10 @@ void ComputeStructureFactor::add_brick_to_slabs()
   for (int p = 0; p < nprocs; p++) {
     const bigint values = count[p] * static_cast<bigint>(plane_size);
     if ((p != comm->me) && (values > INT_MAX))
-      error->one(FLERR, "Compute structure/factor: {} grid values for one rank exceed an MPI "
-                 "message; use more ranks or a smaller grid", values);
+      error->one(FLERR,
+                 "Compute structure/factor: {} grid values for one rank exceed an MPI "
+                 "message; use more ranks or a smaller grid",
+                 values);
     sendcounts[p] = (p == comm->me) ? 0 : static_cast<int>(values);
     senddispls[p] = static_cast<int>(total);
     total += sendcounts[p];
@@ -262,8 +264,7 @@ void ComputeStructureFactor::add_brick_to_slabs()
   for (int z = brick_lo[2]; z <= brick_hi[2]; z++) {
     const int zw = wrap(z, ngrid[2]);
     const int owner = slab_owner[zw];
-    const double *values =
-        &brick[static_cast<std::size_t>(z - brick_lo[2]) * extent_y * extent_x];
+    const double *values = &brick[static_cast<std::size_t>(z - brick_lo[2]) * extent_y * extent_x];
     double header[PLANE_HEADER];
     header[PLANE_Z] = zw;
     header[PLANE_XLO] = brick_lo[0];
@@ -289,8 +290,10 @@ void ComputeStructureFactor::add_brick_to_slabs()
     received += recvcounts[p];
   }
   if (received > INT_MAX)
-    error->one(FLERR, "Compute structure/factor: {} grid values received by one rank exceed an "
-               "MPI message; use more ranks or a smaller grid", received);
+    error->one(FLERR,
+               "Compute structure/factor: {} grid values received by one rank exceed an "
+               "MPI message; use more ranks or a smaller grid",
+               received);
   recvbuf.resize(received);
   MPI_Alltoallv(sendbuf.data(), sendcounts.data(), senddispls.data(), MPI_DOUBLE, recvbuf.data(),
                 recvcounts.data(), recvdispls.data(), MPI_DOUBLE, world);
@@ -400,7 +403,7 @@ double ComputeStructureFactor::memory_usage()
 {
   const double fixed = sizeof(double) * 2.0 * spectrum_size + sizeof(fftw_complex) * spectrum_size +
       sizeof(int) * slab_owner.size() + sizeof(double) * nbins * NCOLUMNS;
-  const double buffers = sizeof(double) * (brick.capacity() + sendbuf.capacity() +
-                                           recvbuf.capacity());
+  const double buffers =
+      sizeof(double) * (brick.capacity() + sendbuf.capacity() + recvbuf.capacity());
   return fixed + buffers;
 }
