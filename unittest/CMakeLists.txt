@@ -58,8 +58,14 @@ function(register_lammps_test name nprocs)
   endif()
   set(test_name ${name}_np${nprocs})
   gc_launcher(launch ${nprocs})
+  # an optional third argument: a --gtest_filter, for rank counts where only
+  # some of the tests say something new
+  set(filter)
+  if(ARGC GREATER 2)
+    set(filter --gtest_filter=${ARGV2})
+  endif()
   add_test(NAME ${test_name}
-    COMMAND ${launch} $<TARGET_FILE:${name}>
+    COMMAND ${launch} $<TARGET_FILE:${name}> ${filter}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "${GC_TEST_ENVIRONMENT}"
     PROCESSORS ${nprocs})
@@ -85,6 +91,9 @@ add_lammps_test(test_compute_voids_subcell)
 register_lammps_test(test_compute_voids_subcell 1)
 register_lammps_test(test_compute_voids_subcell 2)
 register_lammps_test(test_compute_voids_subcell 4)
+# the merge on 8 and 16 ranks: the reference packings and the merge tests
+register_lammps_test(test_compute_voids_subcell 8 "*VoidsRandom.*:VoidsMerge.*")
+register_lammps_test(test_compute_voids_subcell 16 "*VoidsRandom.*:VoidsMerge.*")
 add_lammps_test(test_compute_structure_factor)
 register_lammps_test(test_compute_structure_factor 1)
 register_lammps_test(test_compute_structure_factor 2)

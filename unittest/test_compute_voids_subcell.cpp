@@ -1,12 +1,15 @@
 /* ----------------------------------------------------------------------
    GRANULAR_COHESIVE: compute voids/subcell against constructed cases and an
-   all-subcells, all-particles reference.  Runs on all ranks (1, 2, 4).
+   all-subcells, all-particles reference.  Runs on all ranks (1, 2, 4, 8, 16).
 ------------------------------------------------------------------------- */
 
 #include "lammps_test_util.h"
 
+#include "comm.h"
 #include "compute.h"
+#include "compute_voids_subcell.h"
 #include "domain.h"
+#include "grid3d.h"
 #include "modify.h"
 
 #include <gtest/gtest.h>
@@ -319,6 +322,9 @@ TEST_P(VoidsRandom, MatchTheAllPairsReference)
   std::vector<std::string> grids = {""};
   if (nprocs == 2) grids = {"processors 2 1 1", "processors 1 1 2"};
   if (nprocs == 4) grids = {"processors 4 1 1", "processors 2 2 1", "processors 1 2 2"};
+  if (nprocs == 8) grids = {"processors 2 2 2", "processors 8 1 1", "processors 1 4 2"};
+  // 16 slots along x: more than the 7 - 15 subcells, so some bricks are empty
+  if (nprocs == 16) grids = {"processors 4 2 2", "processors 16 1 1", "processors 2 2 4"};
   for (const auto &grid : grids) {
     // 300 grains, half of diameter 1.4; nominal packing fraction phi
     const double L = std::cbrt(300 * 39.0 * 3.14159265358979 / (125.0 * phi));
@@ -387,6 +393,89 @@ TEST_P(VoidsRandom, MatchTheAllPairsReference)
 
 INSTANTIATE_TEST_SUITE_P(PackingFraction, VoidsRandom,
                          ::testing::Values(0.05, 0.2, 0.35, 0.5, 0.64));
+
+/* ----------------------------------------------------------------------
+   the merge: every subcell's label the same on any rank count; the labels
+   travel one brick per round, so a dilute box (one void through all
+   bricks) needs about the processor grid's diameter in rounds
+------------------------------------------------------------------------- */
+
+namespace {
+
+// 600 bidisperse grains at packing fraction phi, labels of every subcell in
+// global order (on every rank) and the merge traffic of this rank
+std::vector<double> random_labels(MPI_Comm comm, double phi,
+                                  LAMMPS_NS::GranularCohesive::VoidGrid::Traffic &traffic)
+{
+  const double L = std::cbrt(600 * 39.0 * 3.14159265358979 / (125.0 * phi));
+  Lammps lmp(comm);
+  lmp.commands(empty_box(L, L, L) +
+               "create_atoms 1 random 300 311 NULL\nset group all diameter 1.0\n"
+               "group small type 1\ncreate_atoms 1 random 300 733 NULL\n"
+               "group big subtract all small\nset group big diameter 1.4\n"
+               "compute v all voids/subcell\nrun 0 post no");
+  // the style is in the plugin, which this test does not link: no dynamic_cast
+  auto *compute =
+      static_cast<LAMMPS_NS::ComputeVoidsSubcell *>(lmp->modify->get_compute_by_id("v"));
+  compute->compute_pergrid();
+  traffic = compute->merge_traffic();
+  int n[3];
+  for (int d = 0; d < 3; d++) n[d] = static_cast<int>(std::floor(lmp->domain->prd[d]));
+  std::vector<double> labels(static_cast<std::size_t>(n[0]) * n[1] * n[2], 0.0);
+  double ***label3d = nullptr;
+  int ncol = 0;
+  const int data = compute->get_griddata_by_name(0, "label", ncol);
+  label3d = static_cast<double ***>(compute->get_griddata_by_index(data));
+  auto *grid = static_cast<LAMMPS_NS::Grid3d *>(compute->get_grid_by_index(0));
+  int lo[3], hi[3];
+  grid->get_bounds_owned(lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]);
+  for (int k = lo[2]; k <= hi[2]; k++)
+    for (int j = lo[1]; j <= hi[1]; j++)
+      for (int i = lo[0]; i <= hi[0]; i++)
+        labels[(static_cast<std::size_t>(k) * n[1] + j) * n[0] + i] = label3d[k][j][i];
+  std::vector<double> all(labels.size());
+  MPI_Allreduce(labels.data(), all.data(), static_cast<int>(all.size()), MPI_DOUBLE, MPI_SUM, comm);
+  return all;
+}
+
+}    // namespace
+
+TEST(VoidsMerge, LabelsAreTheSameOnEveryRankCount)
+{
+  for (double phi : {0.05, 0.35, 0.55}) {
+    LAMMPS_NS::GranularCohesive::VoidGrid::Traffic traffic;
+    const auto serial = random_labels(GcTest::one_rank(), phi, traffic);
+    // alone, a rank sends nothing but the count of its own void parts
+    EXPECT_EQ(traffic.bytes_sent, static_cast<int64_t>(sizeof(int)));
+    const auto all = random_labels(MPI_COMM_WORLD, phi, traffic);
+    ASSERT_EQ(all.size(), serial.size());
+    long different = 0;
+    for (std::size_t c = 0; c < all.size(); c++) different += (all[c] != serial[c]);
+    EXPECT_EQ(different, 0) << "phi " << phi << ": subcells labeled differently";
+  }
+}
+
+TEST(VoidsMerge, RoundsFollowTheProcessorGrid)
+{
+  LAMMPS_NS::GranularCohesive::VoidGrid::Traffic traffic;
+  Lammps probe;
+  probe.commands(empty_box(4, 4, 4));
+  const int *grid = probe->comm->procgrid;
+  const int diameter = grid[0] / 2 + grid[1] / 2 + grid[2] / 2;
+  random_labels(MPI_COMM_WORLD, 0.05, traffic);
+  int rounds = 0;
+  MPI_Allreduce(&traffic.rounds, &rounds, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  if (GcTest::comm_size() == 1) {
+    EXPECT_EQ(rounds, 1);    // one exchange with nobody, nothing changes
+  } else {
+    EXPECT_GE(rounds, 2);
+    EXPECT_LE(rounds, diameter + 3)
+        << "processor grid " << grid[0] << "x" << grid[1] << "x" << grid[2];
+  }
+  if (GcTest::comm_rank() == 0)
+    fmt::print("dilute box on {}x{}x{} ranks: {} propagation rounds\n", grid[0], grid[1], grid[2],
+               rounds);
+}
 
 /* ----------------------------------------------------------------------
    bad input

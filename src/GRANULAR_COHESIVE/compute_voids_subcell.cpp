@@ -106,6 +106,7 @@ void ComputeVoidsSubcell::setup_label_grid()
   delete_label_grid();
   subcell_counts(ngrid);
   grid3d = new Grid3d(lmp, world, ngrid[0], ngrid[1], ngrid[2]);
+  grid3d->set_shift_grid(0.0);    // a subcell belongs to the rank of its lower corner
   grid3d->setup_grid(lo_in[0], hi_in[0], lo_in[1], hi_in[1], lo_in[2], hi_in[2], lo_out[0],
                      hi_out[0], lo_out[1], hi_out[1], lo_out[2], hi_out[2]);
   memory->create3d_offset(label3d, lo_out[2], hi_out[2], lo_out[1], hi_out[1], lo_out[0], hi_out[0],
@@ -155,30 +156,73 @@ void ComputeVoidsSubcell::init()
   }
 }
 
+/* ----------------------------------------------------------------------
+   the subcells of processor-grid slot loc along dimension d: those whose
+   lower corner lies in the slot's fraction of the box (as Grid3d with grid
+   points at cell corners assigns them), first and last index
+------------------------------------------------------------------------- */
+
+static void slot_range(const Comm *comm, int d, int loc, int n, int &lo, int &hi)
+{
+  const double *split = (d == 0) ? comm->xsplit : ((d == 1) ? comm->ysplit : comm->zsplit);
+  lo = static_cast<int>(std::ceil(split[loc] * n));
+  hi = static_cast<int>(std::ceil(split[loc + 1] * n)) - 1;
+}
+
+/* ----------------------------------------------------------------------
+   my brick of an n[0] x n[1] x n[2] grid and those of the ranks whose
+   bricks touch it or its periodic images (found from the processor grid,
+   without communication)
+------------------------------------------------------------------------- */
+
+Brick ComputeVoidsSubcell::bricks(const int *n, std::vector<Brick> &neighbors) const
+{
+  Brick mine{comm->me, {0, 0, 0}, {0, 0, 0}};
+  for (int d = 0; d < 3; d++) slot_range(comm, d, comm->myloc[d], n[d], mine.lo[d], mine.hi[d]);
+  neighbors.clear();
+  for (int d = 0; d < 3; d++)
+    if (mine.lo[d] > mine.hi[d]) return mine;    // an empty brick has no neighbors
+
+  // per dimension: the non-empty slots within one subcell of mine, across
+  // the periodic boundary too
+  std::vector<int> touching[3];
+  for (int d = 0; d < 3; d++)
+    for (int loc = 0; loc < comm->procgrid[d]; loc++) {
+      int lo, hi;
+      slot_range(comm, d, loc, n[d], lo, hi);
+      if (lo > hi) continue;
+      for (int image = -1; image <= 1; image++)
+        if ((lo + image * n[d] <= mine.hi[d] + 1) && (hi + image * n[d] >= mine.lo[d] - 1)) {
+          touching[d].push_back(loc);
+          break;
+        }
+    }
+  for (int lx : touching[0])
+    for (int ly : touching[1])
+      for (int lz : touching[2]) {
+        const int rank = comm->grid2proc[lx][ly][lz];
+        if (rank == comm->me) continue;
+        Brick brick{rank, {0, 0, 0}, {0, 0, 0}};
+        const int loc[3] = {lx, ly, lz};
+        for (int d = 0; d < 3; d++) slot_range(comm, d, loc[d], n[d], brick.lo[d], brick.hi[d]);
+        neighbors.push_back(brick);
+      }
+  return mine;
+}
+
 /* ---------------------------------------------------------------------- */
 
 void ComputeVoidsSubcell::compute_vector()
 {
   invoked_vector = update->ntimestep;
 
-  // the bricks of the label grid while the box keeps its subcell counts,
-  // else the same partition of the fractional sub-domains
-  int n[3], lo[3], hi[3];
+  int n[3];
   subcell_counts(n);
   const bool on_label_grid = (n[0] == ngrid[0]) && (n[1] == ngrid[1]) && (n[2] == ngrid[2]);
-  const double *split[3] = {comm->xsplit, comm->ysplit, comm->zsplit};
-  for (int d = 0; d < 3; d++) {
-    if (on_label_grid) {
-      lo[d] = lo_in[d];
-      hi[d] = hi_in[d];
-    } else {
-      const int loc = comm->myloc[d];
-      lo[d] = static_cast<int>(std::ceil(split[d][loc] * n[d]));
-      hi[d] = static_cast<int>(std::ceil(split[d][loc + 1] * n[d])) - 1;
-    }
-  }
+  std::vector<Brick> neighbors;
+  const Brick mine = bricks(n, neighbors);
   VoidGrid &grid = *void_grid;
-  grid.reset(n, lo, hi, domain->boxlo, domain->prd);
+  grid.reset(n, mine, neighbors, domain->boxlo, domain->prd);
   const int nlocal = atom->nlocal, nall = atom->nlocal + atom->nghost;
   for (int i = 0; i < nall; i++)
     if ((atom->mask[i] & groupbit) && ((i < nlocal) || !grid.folded_image(atom->x[i])))
@@ -187,9 +231,9 @@ void ComputeVoidsSubcell::compute_vector()
 
   if (on_label_grid) {
     const auto &labels = grid.labels();
-    for (int k = lo[2]; k <= hi[2]; k++)
-      for (int j = lo[1]; j <= hi[1]; j++)
-        for (int i = lo[0]; i <= hi[0]; i++)
+    for (int k = mine.lo[2]; k <= mine.hi[2]; k++)
+      for (int j = mine.lo[1]; j <= mine.hi[1]; j++)
+        for (int i = mine.lo[0]; i <= mine.hi[0]; i++)
           label3d[k][j][i] = static_cast<double>(labels[grid.local_index(i, j, k)]);
     labels_step = update->ntimestep;
   }

@@ -12,11 +12,11 @@ ComputeStyle(voids/subcell,ComputeVoidsSubcell);
 #define LMP_COMPUTE_VOIDS_SUBCELL_H
 
 #include "compute.h"
+#include "void_grid.h"
+
+#include <vector>
 
 namespace LAMMPS_NS {
-namespace GranularCohesive {
-  class VoidGrid;
-}
 
 class ComputeVoidsSubcell : public Compute {
  public:
@@ -31,6 +31,9 @@ class ComputeVoidsSubcell : public Compute {
   int get_griddata_by_name(int, const std::string &, int &) override;
   void *get_griddata_by_index(int) override;
   double memory_usage() override;
+
+  // what the last evaluation's merge across ranks sent and received here
+  const GranularCohesive::VoidGrid::Traffic &merge_traffic() const { return void_grid->traffic(); }
 
  private:
   double subcell;      // requested subcell side
@@ -49,6 +52,7 @@ class ComputeVoidsSubcell : public Compute {
   GranularCohesive::VoidGrid *void_grid;
 
   void subcell_counts(int *) const;
+  GranularCohesive::Brick bricks(const int *, std::vector<GranularCohesive::Brick> &) const;
   void setup_label_grid();
   void delete_label_grid();
 };

@@ -128,35 +128,83 @@ template <typename Nodes> class WindingSets : public Nodes {
 static_assert(sizeof(long long) == sizeof(int64_t), "MPI_LONG_LONG must carry int64_t");
 const MPI_Datatype GRID_INDEX_TYPE = MPI_LONG_LONG;
 
-// every rank's vector of int64, concatenated, on every rank
-std::vector<int64_t> allgather(MPI_Comm comm, const std::vector<int64_t> &mine)
+constexpr int HALO_TAG = 2741;
+
+// the 27 box images a neighbor brick can touch mine at, in one order on every rank
+std::vector<Winding> image_shifts()
+{
+  std::vector<Winding> shifts;
+  for (int z = -1; z <= 1; z++)
+    for (int y = -1; y <= 1; y++)
+      for (int x = -1; x <= 1; x++) shifts.push_back({x, y, z});
+  return shifts;
+}
+
+// the subcells of brick `from`, moved by `shift` boxes, that lie in the ghost
+// layer of brick `to` (its brick widened by one subcell); false if none
+bool halo_overlap(const Brick &from, const Winding &shift, const Brick &to, const int n[3],
+                  int lo[3], int hi[3])
+{
+  for (int d = 0; d < 3; d++)
+    if ((from.lo[d] > from.hi[d]) || (to.lo[d] > to.hi[d])) return false;
+  for (int d = 0; d < 3; d++) {
+    lo[d] = std::max(from.lo[d] + shift[d] * n[d], to.lo[d] - 1);
+    hi[d] = std::min(from.hi[d] + shift[d] * n[d], to.hi[d] + 1);
+    if (lo[d] > hi[d]) return false;
+  }
+  return true;
+}
+
+// one neighbor of the label propagation: my subcells it needs, in message
+// order, and where its subcells land in my ghost layer, with their image
+struct HaloPeer {
+  int rank;
+  std::vector<int64_t> send_cells;
+  std::vector<int64_t> recv_ghosts;
+  std::vector<Winding> recv_shift;
+};
+
+// the voids that span ranks: (label, size, percolates) sent to the rank
+// label % nprocs, which adds them up; returns what this rank received
+std::vector<int64_t> send_to_label_owners(MPI_Comm comm, const std::vector<int64_t> &parts,
+                                          int64_t &bytes_sent, int64_t &bytes_received)
 {
   int nprocs;
   MPI_Comm_size(comm, &nprocs);
-  int count = static_cast<int>(mine.size());
-  std::vector<int> counts(nprocs), displs(nprocs, 0);
-  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
-  for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
-  std::vector<int64_t> all(displs[nprocs - 1] + counts[nprocs - 1]);
-  // the STUBS MPI_Allgatherv takes a non-const send buffer
-  MPI_Allgatherv(const_cast<int64_t *>(mine.data()), count, GRID_INDEX_TYPE, all.data(),
-                 counts.data(), displs.data(), GRID_INDEX_TYPE, comm);
-  return all;
+  std::vector<std::vector<int64_t>> outgoing(nprocs);
+  for (std::size_t m = 0; m < parts.size(); m += 3)
+    outgoing[parts[m] % nprocs].insert(outgoing[parts[m] % nprocs].end(), &parts[m], &parts[m] + 3);
+  std::vector<int> sendcounts(nprocs), recvcounts(nprocs), senddispls(nprocs, 0),
+      recvdispls(nprocs, 0);
+  std::vector<int64_t> sendbuf;
+  for (int p = 0; p < nprocs; p++) {
+    senddispls[p] = static_cast<int>(sendbuf.size());
+    sendcounts[p] = static_cast<int>(outgoing[p].size());
+    sendbuf.insert(sendbuf.end(), outgoing[p].begin(), outgoing[p].end());
+  }
+  MPI_Alltoall(sendcounts.data(), 1, MPI_INT, recvcounts.data(), 1, MPI_INT, comm);
+  for (int p = 1; p < nprocs; p++) recvdispls[p] = recvdispls[p - 1] + recvcounts[p - 1];
+  std::vector<int64_t> received(recvdispls[nprocs - 1] + recvcounts[nprocs - 1]);
+  MPI_Alltoallv(sendbuf.data(), sendcounts.data(), senddispls.data(), GRID_INDEX_TYPE,
+                received.data(), recvcounts.data(), recvdispls.data(), GRID_INDEX_TYPE, comm);
+  bytes_sent += sizeof(int) * nprocs + sizeof(int64_t) * sendbuf.size();
+  bytes_received += sizeof(int) * nprocs + sizeof(int64_t) * received.size();
+  return received;
 }
 
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
 
-void VoidGrid::reset(const int n[3], const int lo[3], const int hi[3], const double boxlo[3],
-                     const double prd[3])
+void VoidGrid::reset(const int n[3], const Brick &mine, const std::vector<Brick> &neighbors,
+                     const double boxlo[3], const double prd[3])
 {
   int64_t nlocal = 1;
   for (int d = 0; d < 3; d++) {
     n_[d] = n[d];
-    lo_[d] = lo[d];
-    hi_[d] = hi[d];
-    size_[d] = std::max(0, hi[d] - lo[d] + 1);
+    lo_[d] = mine.lo[d];
+    hi_[d] = mine.hi[d];
+    size_[d] = std::max(0, hi_[d] - lo_[d] + 1);
     boxlo_[d] = boxlo[d];
     h_[d] = prd[d] / n[d];
     hinv_[d] = n[d] / prd[d];
@@ -164,6 +212,7 @@ void VoidGrid::reset(const int n[3], const int lo[3], const int hi[3], const dou
     nlocal *= size_[d];
   }
   filled_.assign(nlocal, 0);
+  neighbors_ = neighbors;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -226,6 +275,7 @@ double VoidGrid::memory_usage() const
   bytes += cell_nodes_.capacity() * sizeof(WindingNode);
   bytes += (root_label_.capacity() + component_size_.capacity()) * sizeof(int64_t);
   bytes += label_winding_.capacity() * sizeof(std::array<int32_t, 3>);
+  bytes += (ghost_label_.capacity() + ghost_image_.capacity()) * sizeof(int64_t);
   for (int d = 0; d < 3; d++)
     bytes += gapsq_[d].capacity() * sizeof(double) + offset_[d].capacity() * sizeof(int);
   return bytes;
@@ -244,16 +294,17 @@ bool VoidGrid::folded_image(const double *x) const
 
 VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
 {
-  // neighbor offsets, one of each pair +o / -o (a link is joined once):
-  // faces only, or faces, edges and corners
-  std::vector<std::array<int, 3>> offsets;
-  for (int dk = 0; dk <= 1; dk++)
+  // neighbor offsets: faces only, or faces, edges and corners; `offsets` has
+  // one of each pair +o / -o (a link inside my brick is joined once)
+  std::vector<std::array<int, 3>> all_offsets, offsets;
+  for (int dk = -1; dk <= 1; dk++)
     for (int dj = -1; dj <= 1; dj++)
       for (int di = -1; di <= 1; di++) {
-        if ((dk == 0) && ((dj < 0) || ((dj == 0) && (di <= 0)))) continue;
         const int nonzero = (di != 0) + (dj != 0) + (dk != 0);
-        if (connectivity == 6 && nonzero > 1) continue;
-        offsets.push_back({di, dj, dk});
+        if ((nonzero == 0) || (connectivity == 6 && nonzero > 1)) continue;
+        all_offsets.push_back({di, dj, dk});
+        if ((dk > 0) || ((dk == 0) && ((dj > 0) || ((dj == 0) && (di > 0)))))
+          offsets.push_back({di, dj, dk});
       }
   // periodic index of i in [-1, n] and the box image it lies in: tables
   // instead of a modulo per neighbor
@@ -275,14 +326,6 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
     nk = wrapped[2][k + o[2] + 1];
     return {image[0][i + o[0] + 1], image[1][j + o[1] + 1], image[2][k + o[2] + 1]};
   };
-  // a subcell can have a neighbor on another rank only on a face of my brick
-  // along a dimension that my brick does not span entirely
-  auto on_shared_face = [&](int i, int j, int k) {
-    const int ijk[3] = {i, j, k};
-    for (int d = 0; d < 3; d++)
-      if ((size_[d] < n_[d]) && ((ijk[d] == lo_[d]) || (ijk[d] == hi_[d]))) return true;
-    return false;
-  };
 
   // 1. components inside my brick
   const int64_t nlocal = static_cast<int64_t>(filled_.size());
@@ -301,13 +344,14 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
         }
       }
 
-  // local label of a component: the smallest global index of its subcells;
-  // reference copy of a component: the copy of that subcell; its size
+  // label of a component: the smallest global index of its subcells, to
+  // begin with its own; root_image: image of the root's copy relative to
+  // the label's copy; its size
   std::vector<int64_t> &root_label = root_label_;
-  std::vector<Winding> &label_winding = label_winding_;
+  std::vector<Winding> &root_image = label_winding_;
   std::vector<int64_t> &component_size = component_size_;
   root_label.assign(nlocal, -1);
-  label_winding.resize(nlocal);
+  root_image.resize(nlocal);
   component_size.assign(nlocal, 0);
   label_.assign(nlocal, -1);
   int64_t nvoid_local = 0;
@@ -323,91 +367,186 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
         const int64_t g = global_index(i, j, k);
         if (root_label[r] < 0 || g < root_label[r]) {
           root_label[r] = g;
-          label_winding[r] = w;
+          root_image[r] = Winding{0, 0, 0} - w;
         }
       }
 
-  // void subcells on shared faces: (global index, local label, winding
-  // relative to the label's copy)
-  std::vector<int64_t> boundary;
+  // 2. label propagation across brick faces, with the neighbors only
+  traffic_ = {0, 0, 0};
+  const int64_t ghost_size[3] = {size_[0] + 2, size_[1] + 2, size_[2] + 2};
+  auto ghost_index = [&](int i, int j, int k) {
+    return ((k - lo_[2] + 1) * ghost_size[1] + (j - lo_[1] + 1)) * ghost_size[0] + (i - lo_[0] + 1);
+  };
+  ghost_label_.assign((nlocal > 0) ? ghost_size[0] * ghost_size[1] * ghost_size[2] : 0, -1);
+  ghost_image_.assign(ghost_label_.size(), pack({0, 0, 0}));
+
+  const Brick me{-1, {lo_[0], lo_[1], lo_[2]}, {hi_[0], hi_[1], hi_[2]}};
+  const std::vector<Winding> shifts = image_shifts();
+  std::vector<HaloPeer> peers;
+  std::size_t nsend = 0, nrecv = 0;
+  for (const Brick &other : neighbors_) {
+    HaloPeer peer{other.rank, {}, {}, {}};
+    int lo[3], hi[3];
+    for (const Winding &shift : shifts) {
+      if (halo_overlap(me, shift, other, n_, lo, hi))    // mine in its ghost layer
+        for (int k = lo[2]; k <= hi[2]; k++)
+          for (int j = lo[1]; j <= hi[1]; j++)
+            for (int i = lo[0]; i <= hi[0]; i++)
+              peer.send_cells.push_back(
+                  local_index(i - shift[0] * n_[0], j - shift[1] * n_[1], k - shift[2] * n_[2]));
+      if (halo_overlap(other, shift, me, n_, lo, hi))    // its in my ghost layer
+        for (int k = lo[2]; k <= hi[2]; k++)
+          for (int j = lo[1]; j <= hi[1]; j++)
+            for (int i = lo[0]; i <= hi[0]; i++) {
+              peer.recv_ghosts.push_back(ghost_index(i, j, k));
+              peer.recv_shift.push_back(shift);
+            }
+    }
+    nsend += peer.send_cells.size();
+    nrecv += peer.recv_ghosts.size();
+    peers.push_back(std::move(peer));
+  }
+
+  // send my face subcells' (label, image relative to the label's copy),
+  // receive the neighbors' into my ghost layer
+  std::vector<int64_t> sendbuf(2 * nsend), recvbuf(2 * nrecv);
+  std::vector<MPI_Request> requests(2 * peers.size());
+  std::vector<MPI_Status> statuses(requests.size());
+  auto exchange = [&]() {
+    std::size_t at_send = 0, at_recv = 0;
+    for (std::size_t p = 0; p < peers.size(); p++) {
+      const HaloPeer &peer = peers[p];
+      MPI_Irecv(recvbuf.data() + at_recv, static_cast<int>(2 * peer.recv_ghosts.size()),
+                GRID_INDEX_TYPE, peer.rank, HALO_TAG, comm_, &requests[2 * p]);
+      at_recv += 2 * peer.recv_ghosts.size();
+      const std::size_t first = at_send;
+      for (int64_t c : peer.send_cells) {
+        int64_t label = -1, at_image = pack({0, 0, 0});
+        if (!filled_[c]) {
+          Winding w;
+          const int64_t r = cells.find(c, w);
+          label = root_label[r];
+          at_image = pack(w + root_image[r]);
+        }
+        sendbuf[at_send++] = label;
+        sendbuf[at_send++] = at_image;
+      }
+      MPI_Isend(sendbuf.data() + first, static_cast<int>(at_send - first), GRID_INDEX_TYPE,
+                peer.rank, HALO_TAG, comm_, &requests[2 * p + 1]);
+    }
+    MPI_Waitall(static_cast<int>(requests.size()), requests.data(), statuses.data());
+    at_recv = 0;
+    for (const HaloPeer &peer : peers)
+      for (std::size_t m = 0; m < peer.recv_ghosts.size(); m++, at_recv += 2) {
+        ghost_label_[peer.recv_ghosts[m]] = recvbuf[at_recv];
+        // the ghost's copy sits at image `shift` of its own: so does its label's
+        ghost_image_[peer.recv_ghosts[m]] = pack(unpack(recvbuf[at_recv + 1]) - peer.recv_shift[m]);
+      }
+    traffic_.rounds++;
+    traffic_.bytes_sent += sizeof(int64_t) * sendbuf.size();
+    traffic_.bytes_received += sizeof(int64_t) * recvbuf.size();
+  };
+
+  // links from my void subcells to void ghost subcells on other ranks
+  struct Link {
+    int64_t root;
+    Winding image;    // the subcell's copy relative to its root's copy
+    int64_t ghost;
+  };
+  std::vector<Link> links;
+  std::vector<char> linked(nlocal, 0), percolates(nlocal, 0);
+  exchange();
   for (int k = lo_[2]; k <= hi_[2]; k++)
     for (int j = lo_[1]; j <= hi_[1]; j++)
       for (int i = lo_[0]; i <= hi_[0]; i++) {
+        const bool face = (i == lo_[0]) || (i == hi_[0]) || (j == lo_[1]) || (j == hi_[1]) ||
+            (k == lo_[2]) || (k == hi_[2]);
         const int64_t c = local_index(i, j, k);
-        if (filled_[c] || !on_shared_face(i, j, k)) continue;
-        Winding w;
-        const int64_t r = cells.find(c, w);
-        boundary.push_back(global_index(i, j, k));
-        boundary.push_back(root_label[r]);
-        boundary.push_back(pack(w - label_winding[r]));
+        if (!face || filled_[c]) continue;
+        for (const auto &o : all_offsets) {
+          int ni, nj, nk;
+          neighbor(i, j, k, o, ni, nj, nk);
+          if (mine(ni, nj, nk)) continue;    // joined in step 1
+          const int64_t ghost = ghost_index(i + o[0], j + o[1], k + o[2]);
+          if (ghost_label_[ghost] < 0) continue;
+          Winding w;
+          const int64_t r = cells.find(c, w);
+          links.push_back({r, w, ghost});
+          linked[r] = 1;
+        }
       }
-
-  // 2. merge across brick faces: every rank joins the same gathered links
-  const std::vector<int64_t> faces = allgather(comm_, boundary);
-  std::unordered_map<int64_t, std::size_t> face_at;
-  face_at.reserve(faces.size() / 3);
-  for (std::size_t m = 0; m < faces.size(); m += 3) face_at[faces[m]] = m;
-  WindingSets<SparseNodes> voids;
-  for (std::size_t m = 0; m < faces.size(); m += 3) {
-    const int64_t g = faces[m];
-    const int i = static_cast<int>(g % n_[0]);
-    const int j = static_cast<int>((g / n_[0]) % n_[1]);
-    const int k = static_cast<int>(g / (static_cast<int64_t>(n_[0]) * n_[1]));
-    for (const auto &o : offsets) {
-      int ni, nj, nk;
-      const Winding shift = neighbor(i, j, k, o, ni, nj, nk);
-      const auto it = face_at.find(global_index(ni, nj, nk));
-      if (it == face_at.end()) continue;
-      // neighbor label's copy relative to my label's copy
-      const Winding d = unpack(faces[m + 2]) + shift - unpack(faces[it->second + 2]);
-      voids.unite(faces[m + 1], faces[it->second + 1], d);
+  // a component takes the smallest label across its links; a link between
+  // two copies of one void at different images closes a loop around the box
+  for (;;) {
+    int changed = 0;
+    for (const Link &link : links) {
+      const int64_t theirs = ghost_label_[link.ghost];
+      const Winding their_image = unpack(ghost_image_[link.ghost]);
+      if (theirs < root_label[link.root]) {
+        root_label[link.root] = theirs;
+        root_image[link.root] = their_image - link.image;
+        changed = 1;
+      } else if ((theirs == root_label[link.root]) &&
+                 !is_zero(link.image + root_image[link.root] - their_image)) {
+        percolates[link.root] = 1;
+      }
     }
-  }
-
-  // 3. size of every void and whether it percolates: (label, count,
-  // percolates) of my components after the merge, summed over ranks
-  struct Part {
-    int64_t size = 0;
-    bool percolates = false;
-  };
-  std::unordered_map<int64_t, Part> local_part;
-  for (int64_t r = 0; r < nlocal; r++) {
-    if (component_size[r] == 0) continue;
-    root_label[r] = voids.find(root_label[r]);
-    Part &part = local_part[root_label[r]];
-    part.size += component_size[r];
-    part.percolates = part.percolates || cells.percolates(r);
+    int any_changed = 0;
+    MPI_Allreduce(&changed, &any_changed, 1, MPI_INT, MPI_MAX, comm_);
+    if (!any_changed) break;
+    exchange();
   }
   for (int64_t c = 0; c < nlocal; c++)
     if (!filled_[c]) label_[c] = root_label[cells.find(c)];
 
+  // 3. the voids: a component without links is a whole void; the parts of
+  // the others are added up on the rank of their label
+  struct Part {
+    int64_t size = 0;
+    bool percolates = false;
+  };
+  std::unordered_map<int64_t, Part> void_of, spanning;
+  for (int64_t r = 0; r < nlocal; r++) {
+    if (component_size[r] == 0) continue;
+    Part &part = linked[r] ? spanning[root_label[r]] : void_of[root_label[r]];
+    part.size += component_size[r];
+    part.percolates = part.percolates || percolates[r] || cells.percolates(r);
+  }
   std::vector<int64_t> parts;
-  parts.reserve(3 * local_part.size());
-  for (const auto &entry : local_part) {
+  parts.reserve(3 * spanning.size());
+  for (const auto &entry : spanning) {
     parts.push_back(entry.first);
     parts.push_back(entry.second.size);
     parts.push_back(entry.second.percolates);
   }
-  const std::vector<int64_t> all_parts = allgather(comm_, parts);
-  std::unordered_map<int64_t, Part> void_of;
-  for (std::size_t m = 0; m < all_parts.size(); m += 3) {
-    Part &v = void_of[all_parts[m]];
-    v.size += all_parts[m + 1];
-    v.percolates = v.percolates || all_parts[m + 2] || voids.percolates(all_parts[m]);
+  const std::vector<int64_t> received =
+      send_to_label_owners(comm_, parts, traffic_.bytes_sent, traffic_.bytes_received);
+  for (std::size_t m = 0; m < received.size(); m += 3) {
+    Part &v = void_of[received[m]];
+    v.size += received[m + 1];
+    v.percolates = v.percolates || received[m + 2];
   }
 
-  Summary s{};
-  s.ncells = static_cast<int64_t>(n_[0]) * n_[1] * n_[2];
-  MPI_Allreduce(&nvoid_local, &s.nvoid_cells, 1, GRID_INDEX_TYPE, MPI_SUM, comm_);
-  s.nvoids = static_cast<int64_t>(void_of.size());
+  int64_t counts[5] = {nvoid_local, static_cast<int64_t>(void_of.size()), 0, 0, 0};
+  int64_t largest = 0;
   for (const auto &entry : void_of) {
     const Part &v = entry.second;
-    s.largest = std::max(s.largest, v.size);
+    largest = std::max(largest, v.size);
     if (v.size >= threshold) {
-      s.nstructural++;
-      s.structural_cells += v.size;
+      counts[2]++;
+      counts[3] += v.size;
     }
-    if (v.percolates) s.npercolating++;
+    if (v.percolates) counts[4]++;
   }
+  int64_t totals[5];
+  MPI_Allreduce(counts, totals, 5, GRID_INDEX_TYPE, MPI_SUM, comm_);
+  Summary s{};
+  s.ncells = static_cast<int64_t>(n_[0]) * n_[1] * n_[2];
+  s.nvoid_cells = totals[0];
+  s.nvoids = totals[1];
+  s.nstructural = totals[2];
+  s.structural_cells = totals[3];
+  s.npercolating = totals[4];
+  MPI_Allreduce(&largest, &s.largest, 1, GRID_INDEX_TYPE, MPI_MAX, comm_);
   return s;
 }

@@ -4,13 +4,17 @@
    VoidGrid: a periodic grid of subcells distributed over MPI ranks in
    bricks.  Each rank marks the subcells of its brick that intersect a
    particle core, labels the connected components of the remaining (void)
-   subcells, and the ranks merge the labels across brick faces.  Only the
-   void subcells on brick faces and one (label, size) pair per component are
-   exchanged, never the whole grid.  Labels are the smallest global subcell
+   subcells, and the ranks merge the labels across brick faces by label
+   propagation: in rounds, every rank sends the labels of its face
+   subcells to the ranks whose bricks touch them (its neighbors only) and
+   each component takes the smallest label it sees, until no label
+   changes anywhere.  Then each void that spans ranks has its size summed
+   on one rank chosen by its label.  Labels are the smallest global subcell
    index of a void, so every result is the same on any number of ranks.
    A void percolates when it connects a subcell to one of its own periodic
    images (it wraps around the box): the union-find keeps, for each
-   subcell, the box image of its copy relative to its root's copy.
+   subcell, the box image of its copy relative to its root's copy, and the
+   propagation carries each face subcell's image relative to its label's.
    Knows nothing of LAMMPS.
 ------------------------------------------------------------------------- */
 
@@ -34,6 +38,12 @@ namespace GranularCohesive {
     bool percolates;
   };
 
+  // a rank's brick of subcells, inclusive bounds (empty where lo > hi)
+  struct Brick {
+    int rank;
+    int lo[3], hi[3];
+  };
+
   class VoidGrid {
    public:
     struct Summary {
@@ -46,13 +56,22 @@ namespace GranularCohesive {
       int64_t npercolating;        // voids that wrap around the periodic box
     };
 
-    explicit VoidGrid(MPI_Comm comm) : comm_(comm) {}
+    // what the last label() sent and received on this rank
+    struct Traffic {
+      int64_t bytes_sent;
+      int64_t bytes_received;
+      int rounds;    // label propagation rounds
+    };
 
-    // start an evaluation on an empty grid: n subcells per dimension; lo, hi:
-    // first and last index of my brick; boxlo, prd: the periodic box.  The
-    // buffers keep their memory from one evaluation to the next.
-    void reset(const int n[3], const int lo[3], const int hi[3], const double boxlo[3],
-               const double prd[3]);
+    explicit VoidGrid(MPI_Comm comm) : comm_(comm), traffic_{0, 0, 0} {}
+
+    // start an evaluation on an empty grid: n subcells per dimension; mine: my
+    // brick; neighbors: the other ranks' bricks that touch mine or its periodic
+    // images (faces, edges or corners; a rank once, an empty brick never);
+    // boxlo, prd: the periodic box.  The buffers keep their memory from one
+    // evaluation to the next.
+    void reset(const int n[3], const Brick &mine, const std::vector<Brick> &neighbors,
+               const double boxlo[3], const double prd[3]);
 
     // mark the subcells of my brick that a sphere of radius r at x intersects;
     // x may lie outside the box.  Along a dimension my brick spans entirely
@@ -70,6 +89,7 @@ namespace GranularCohesive {
     // after label(): the void label of each subcell of my brick, -1 if filled,
     // x fastest, then y, then z
     const std::vector<int64_t> &labels() const { return label_; }
+    const Traffic &traffic() const { return traffic_; }
     // bytes held by the buffers
     double memory_usage() const;
 
@@ -92,6 +112,11 @@ namespace GranularCohesive {
     std::vector<int64_t> root_label_, component_size_;
     std::vector<std::array<int32_t, 3>> label_winding_;
     std::vector<int64_t> label_;
+    // the merge: neighbor bricks; the ghost layer around my brick: label of
+    // each ghost subcell and the image of its label's copy next to mine
+    std::vector<Brick> neighbors_;
+    std::vector<int64_t> ghost_label_, ghost_image_;
+    Traffic traffic_;
 
     int64_t global_index(int i, int j, int k) const
     {
