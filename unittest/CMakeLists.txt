@@ -100,6 +100,12 @@ register_lammps_test(test_compute_structure_factor 2)
 register_lammps_test(test_compute_structure_factor 4)
 register_lammps_test(test_compute_structure_factor 8)
 
+# the driver of bench/void_merge.py: built with the tests, not a test
+add_executable(bench_void_merge ${PROJECT_SOURCE_DIR}/bench/void_merge.cpp)
+target_include_directories(bench_void_merge PRIVATE ${PROJECT_SOURCE_DIR}/src/GRANULAR_COHESIVE)
+target_link_libraries(bench_void_merge PRIVATE lammps liblammps)
+add_dependencies(bench_void_merge granularcohesiveplugin)
+
 # LAMMPS' YAML harness, inputs in force-styles/.  The fix-timestep driver of
 # LAMMPS trees before 2026 hard-wires its molecular test system: our fix
 # tests need one that reads the force field from the YAML's input_coeffs file.

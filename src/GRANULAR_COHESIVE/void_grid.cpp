@@ -406,12 +406,53 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
     nrecv += peer.recv_ghosts.size();
     peers.push_back(std::move(peer));
   }
-
-  // send my face subcells' (label, image relative to the label's copy),
-  // receive the neighbors' into my ghost layer
-  std::vector<int64_t> sendbuf(2 * nsend), recvbuf(2 * nrecv);
   std::vector<MPI_Request> requests(2 * peers.size());
   std::vector<MPI_Status> statuses(requests.size());
+
+  // which face subcells are void, a byte each, once: the rounds carry the
+  // void ones only (a settled packing has few)
+  {
+    std::vector<char> mask_out, mask_in(nrecv);
+    for (const HaloPeer &peer : peers)
+      for (int64_t c : peer.send_cells) mask_out.push_back(!filled_[c]);
+    std::size_t at_send = 0, at_recv = 0;
+    for (std::size_t p = 0; p < peers.size(); p++) {
+      MPI_Irecv(mask_in.data() + at_recv, static_cast<int>(peers[p].recv_ghosts.size()), MPI_CHAR,
+                peers[p].rank, HALO_TAG, comm_, &requests[2 * p]);
+      MPI_Isend(mask_out.data() + at_send, static_cast<int>(peers[p].send_cells.size()), MPI_CHAR,
+                peers[p].rank, HALO_TAG, comm_, &requests[2 * p + 1]);
+      at_recv += peers[p].recv_ghosts.size();
+      at_send += peers[p].send_cells.size();
+    }
+    MPI_Waitall(static_cast<int>(requests.size()), requests.data(), statuses.data());
+    traffic_.bytes_sent += mask_out.size();
+    traffic_.bytes_received += mask_in.size();
+    nsend = nrecv = 0;
+    at_recv = 0;
+    for (HaloPeer &peer : peers) {
+      auto filled_cell = [&](int64_t c) {
+        return filled_[c] != 0;
+      };
+      peer.send_cells.erase(
+          std::remove_if(peer.send_cells.begin(), peer.send_cells.end(), filled_cell),
+          peer.send_cells.end());
+      std::size_t kept = 0;
+      for (std::size_t m = 0; m < peer.recv_ghosts.size(); m++)
+        if (mask_in[at_recv + m]) {
+          peer.recv_ghosts[kept] = peer.recv_ghosts[m];
+          peer.recv_shift[kept++] = peer.recv_shift[m];
+        }
+      at_recv += peer.recv_ghosts.size();
+      peer.recv_ghosts.resize(kept);
+      peer.recv_shift.resize(kept);
+      nsend += peer.send_cells.size();
+      nrecv += kept;
+    }
+  }
+
+  // send my void face subcells' (label, image relative to the label's
+  // copy), receive the neighbors' into my ghost layer
+  std::vector<int64_t> sendbuf(2 * nsend), recvbuf(2 * nrecv);
   auto exchange = [&]() {
     std::size_t at_send = 0, at_recv = 0;
     for (std::size_t p = 0; p < peers.size(); p++) {
@@ -421,15 +462,10 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
       at_recv += 2 * peer.recv_ghosts.size();
       const std::size_t first = at_send;
       for (int64_t c : peer.send_cells) {
-        int64_t label = -1, at_image = pack({0, 0, 0});
-        if (!filled_[c]) {
-          Winding w;
-          const int64_t r = cells.find(c, w);
-          label = root_label[r];
-          at_image = pack(w + root_image[r]);
-        }
-        sendbuf[at_send++] = label;
-        sendbuf[at_send++] = at_image;
+        Winding w;
+        const int64_t r = cells.find(c, w);
+        sendbuf[at_send++] = root_label[r];
+        sendbuf[at_send++] = pack(w + root_image[r]);
       }
       MPI_Isend(sendbuf.data() + first, static_cast<int>(at_send - first), GRID_INDEX_TYPE,
                 peer.rank, HALO_TAG, comm_, &requests[2 * p + 1]);
