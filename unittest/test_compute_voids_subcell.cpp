@@ -77,14 +77,19 @@ std::vector<double> lattice_voids(const std::vector<std::array<int, 3>> &holes,
 ------------------------------------------------------------------------- */
 
 struct Reference {
+  long ncells = 0;
   long nvoid_cells = 0;
   std::vector<long> sizes;    // sorted, largest first
   long percolating = 0;
 };
 
+// periodic: per dimension; only subcells with centre z in [zmin, zmax] count
 Reference reference_voids(const std::vector<double> &x, const std::vector<double> &radius,
-                          const double *boxlo, const double *prd, double size, int connectivity)
+                          const double *boxlo, const double *prd, double size, int connectivity,
+                          const int *periodic = nullptr, double zmin = -1e300, double zmax = 1e300)
 {
+  const int all_periodic[3] = {1, 1, 1};
+  if (!periodic) periodic = all_periodic;
   int n[3];
   double h[3];
   for (int d = 0; d < 3; d++) {
@@ -96,13 +101,18 @@ Reference reference_voids(const std::vector<double> &x, const std::vector<double
   for (long c = 0; c < ncells; c++) {
     const int ijk[3] = {static_cast<int>(c % n[0]), static_cast<int>((c / n[0]) % n[1]),
                         static_cast<int>(c / (static_cast<long>(n[0]) * n[1]))};
+    const double zc = boxlo[2] + (ijk[2] + 0.5) * h[2];
+    if ((zc < zmin) || (zc > zmax)) {
+      filled[c] = 2;    // outside the region: neither void nor counted
+      continue;
+    }
     for (std::size_t p = 0; p < radius.size() && !filled[c]; p++) {
       // nearest periodic image: distance from the centre to the subcell
       double dsq = 0.0;
       for (int d = 0; d < 3; d++) {
         const double lo = boxlo[d] + ijk[d] * h[d], hi = lo + h[d];
         double best = 1e300;
-        for (int image = -1; image <= 1; image++) {
+        for (int image = -periodic[d]; image <= periodic[d]; image++) {
           const double xc = x[3 * p + d] + image * prd[d];
           const double g = (xc < lo) ? lo - xc : (xc > hi ? xc - hi : 0.0);
           best = std::min(best, g);
@@ -113,6 +123,8 @@ Reference reference_voids(const std::vector<double> &x, const std::vector<double
     }
   }
   Reference ref;
+  ref.ncells =
+      std::count(filled.begin(), filled.end(), 0) + std::count(filled.begin(), filled.end(), 1);
   std::vector<char> seen(ncells, 0);
   std::vector<std::array<long, 3>> unwrapped(ncells);
   for (long c = 0; c < ncells; c++) {
@@ -135,6 +147,10 @@ Reference reference_voids(const std::vector<double> &x, const std::vector<double
             const int nz = (di != 0) + (dj != 0) + (dk != 0);
             if (nz == 0 || (connectivity == 6 && nz > 1)) continue;
             const std::array<long, 3> ub = {u[0] + di, u[1] + dj, u[2] + dk};
+            bool outside = false;
+            for (int d = 0; d < 3; d++)
+              outside = outside || (!periodic[d] && (ub[d] < 0 || ub[d] >= n[d]));
+            if (outside) continue;
             auto wrap = [&](int d) {
               return ((ub[d] % n[d]) + n[d]) % n[d];
             };
@@ -395,6 +411,79 @@ INSTANTIATE_TEST_SUITE_P(PackingFraction, VoidsRandom,
                          ::testing::Values(0.05, 0.2, 0.35, 0.5, 0.64));
 
 /* ----------------------------------------------------------------------
+   a bounded dimension and a region: a bed on a floor
+------------------------------------------------------------------------- */
+
+TEST(VoidsBounded, NoWrapAcrossABoundedDimension)
+{
+  // a column of holes through z, and one through x, in a box bounded in z
+  std::vector<std::array<int, 3>> holes;
+  for (int i = 0; i < 8; i++) {
+    holes.push_back({2, 2, i});
+    holes.push_back({i, 5, 5});
+  }
+  Lammps lmp;
+  lmp.commands(fmt::format("units lj\natom_style sphere\natom_modify map array\nboundary p p f\n"
+                           "region box block 0 8 0 8 0 8\ncreate_box 1 box\n") +
+               filled_but(8, 0.2, holes) + "compute v all voids/subcell\nrun 0 post no");
+  auto v = voids_vector(lmp, "v");
+  EXPECT_DOUBLE_EQ(v[NVC], 16.0);
+  EXPECT_DOUBLE_EQ(v[NDV], 2.0);
+  EXPECT_DOUBLE_EQ(v[NPERCOLATING], 1.0);    // the x column only
+}
+
+class VoidsBed : public ::testing::TestWithParam<double> {};
+
+// random grains in a box bounded in z, analysed in a slab: the reference
+// counts the subcells whose centre is in the slab, without wrapping in z
+TEST_P(VoidsBed, MatchTheReferenceInARegion)
+{
+  const double phi = GetParam();
+  const int nprocs = GcTest::comm_size();
+  std::vector<std::string> grids = {""};
+  if (nprocs == 2) grids = {"processors 1 1 2", "processors 2 1 1"};
+  if (nprocs == 4) grids = {"processors 1 1 4", "processors 2 2 1"};
+  if (nprocs == 8) grids = {"processors 2 2 2", "processors 1 1 8"};
+  if (nprocs == 16) grids = {"processors 2 2 4", "processors 1 1 16"};
+  for (const auto &grid : grids) {
+    const double L = std::cbrt(300 * 39.0 * 3.14159265358979 / (125.0 * phi));
+    Lammps lmp;
+    lmp.commands(grid + "\nunits lj\natom_style sphere\natom_modify map array\nboundary p p f\n" +
+                 fmt::format("region box block 0 {0} 0 {0} 0 {0}\ncreate_box 1 box\n", L) +
+                 "create_atoms 1 random 150 8317 NULL\nset group all diameter 1.0\n"
+                 "group small type 1\ncreate_atoms 1 random 150 9421 NULL\n"
+                 "group big subtract all small\nset group big diameter 1.4\n" +
+                 fmt::format("region slab block INF INF INF INF {} {}\n", 0.23 * L, 0.81 * L) +
+                 "compute all6 all voids/subcell\n"
+                 "compute slab6 all voids/subcell region slab\n"
+                 "compute slab26 all voids/subcell region slab connectivity 26\n"
+                 "run 0 post no");
+    auto x = lmp.gather("x");
+    auto radius = lmp.gather("radius", 1);
+    const int *periodic = lmp->domain->periodicity;
+    struct Case {
+      const char *id;
+      int connectivity;
+      double zmin, zmax;
+    };
+    for (const Case &c : {Case{"all6", 6, -1e300, 1e300}, Case{"slab6", 6, 0.23 * L, 0.81 * L},
+                          Case{"slab26", 26, 0.23 * L, 0.81 * L}}) {
+      const auto ref = reference_voids(x, radius, lmp->domain->boxlo, lmp->domain->prd, 1.0,
+                                       c.connectivity, periodic, c.zmin, c.zmax);
+      auto v = voids_vector(lmp, c.id);
+      SCOPED_TRACE(fmt::format("phi {} {} {}", phi, c.id, grid));
+      EXPECT_DOUBLE_EQ(v[NC], ref.ncells);
+      EXPECT_DOUBLE_EQ(v[NVC], ref.nvoid_cells);
+      EXPECT_DOUBLE_EQ(v[NDV], ref.sizes.size());
+      EXPECT_DOUBLE_EQ(v[LARGEST], ref.sizes.empty() ? 0 : ref.sizes.front());
+      EXPECT_DOUBLE_EQ(v[NPERCOLATING], ref.percolating);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(PackingFraction, VoidsBed, ::testing::Values(0.05, 0.3, 0.55));
+
+/* ----------------------------------------------------------------------
    the merge: every subcell's label the same on any rank count; the labels
    travel one brick per round, so a dilute box (one void through all
    bricks) needs about the processor grid's diameter in rounds
@@ -490,6 +579,7 @@ TEST(VoidsBadInput, ErrorsNameTheProblem)
       {"compute v all voids/subcell size -1", "size must be > 0"},
       {"compute v all voids/subcell threshold 0", "threshold must be >= 1"},
       {"compute v all voids/subcell connectivity 8", "connectivity must be 6 or 26"},
+      {"compute v all voids/subcell region nowhere", "region nowhere does not exist"},
       {"compute v all voids/subcell size 1e-4\nthermo_style custom step c_v[1]\nrun 0 post no",
        "use a larger size"},
       {"change_box all triclinic\ncompute v all voids/subcell\nthermo_style custom c_v[1]\n"

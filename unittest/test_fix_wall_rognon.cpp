@@ -189,6 +189,42 @@ TEST(WallContact, WiggleMovesThePlaneAsACosine)
   EXPECT_GT(lmp.gather("x")[2] - 0.5, 0.5 * floor);
 }
 
+// fix_modify wiggle starts a tap on the floor that is there: for a grain
+// without contact springs it moves as a floor defined with that wiggle
+TEST(WallContact, FixModifyWiggleTapsLikeANewFloor)
+{
+  auto tapped = [](const std::string &start_tap) {
+    Lammps lmp;
+    lmp.commands(grain_above_floor(0.5, COHESIVE) +
+                 "fix 1 all nve/sphere\nfix g all gravity 1.0 vector 0 0 -1\nrun 300 post no\n" +
+                 start_tap + "\nrun 700 post no");
+    return lmp.gather("x")[2];
+  };
+  const double modified = tapped("fix_modify w wiggle 0.05 2.0");
+  const double redefined = tapped(
+      fmt::format("unfix w\nfix w all wall/rognon {} zplane 0 NULL wiggle 0.05 2.0", COHESIVE));
+  EXPECT_NEAR(modified, redefined, 1e-12);
+  EXPECT_GT(modified - 0.5, 0.02);    // lifted: A (1 - cos(2 pi 0.7 / 2)) = 0.079
+}
+
+// with fix_modify the floor keeps its contact springs (a wiggle of 0 is no
+// change at all); a floor defined anew loses them
+TEST(WallContact, FixModifyWiggleKeepsTheContactSprings)
+{
+  auto run = [](const std::string &between) {
+    Lammps lmp;
+    lmp.commands(packing_on_floor(FLOOR_LAW) + "run 1000 post no\n" + between +
+                 "\nrun 1000 post no");
+    return lmp.gather("x");
+  };
+  const auto uninterrupted = run("");
+  const auto modified = run("fix_modify w wiggle 0 1.5");
+  const auto redefined =
+      run("unfix w\nfix w all wall/rognon " + std::string(FLOOR_LAW) + " zplane -1 9");
+  EXPECT_EQ(max_relative_difference(uninterrupted, modified), 0.0);
+  EXPECT_GT(max_relative_difference(uninterrupted, redefined), 1e-8);
+}
+
 /* ----------------------------------------------------------------------
    a packing on a floor: ranks, restarts
 ------------------------------------------------------------------------- */
@@ -216,6 +252,24 @@ TEST(WallRestart, ContinuationKeepsTheWallSprings)
   EXPECT_LE(max_relative_difference(runs.uninterrupted.torque, runs.continued.torque), 1e-10);
 }
 
+// a wiggle set by fix_modify is in the restart file: the continuation
+// defines the floor without one and goes on tapping
+TEST(WallRestart, FixModifyWiggleIsRestored)
+{
+  const auto runs = GcTest::restart_continuation(
+      "wall_modify",
+      packing_on_floor(FLOOR_LAW) +
+          "run 500 post no\nfix_modify w wiggle 0.02 1.5\nrun 700 post no",
+      "comm_modify vel yes\npair_style granular/rognon\n"
+      "pair_coeff * * kn 1000 damp 50 cohesion 0.01 0.01 tangential 285.7 0.5 0.5\n"
+      "fix roll all friction/rolling 285.7 0.5 0.5\nfix twist all friction/twisting marshall\n"
+      "fix w all wall/rognon " +
+          std::string(FLOOR_LAW) +
+          " zplane -1 9\nfix g all gravity 1.0 vector 0 0 -1\nfix 1 all nve/sphere",
+      "run 800 post no");
+  EXPECT_LE(max_relative_difference(runs.uninterrupted.x, runs.continued.x), 1e-13);
+}
+
 /* ---------------------------------------------------------------------- */
 
 TEST(WallBadInput, ErrorsNameTheOffendingWord)
@@ -231,6 +285,7 @@ TEST(WallBadInput, ErrorsNameTheOffendingWord)
       {"fix w all wall/rognon kn 1000 damp -5 zplane 0 NULL", "damp"},
       {"fix w all wall/rognon kn 1000 damp 5 zplane 0 NULL fncrit maybe", "maybe"},
       {"fix w all wall/rognon kn 1000 damp 5 zplane 0 NULL wiggle 0.1 0", "period"},
+      {"fix w all wall/rognon kn 1000 damp 5 zplane 0 NULL\nfix_modify w wiggle 0.1", "wiggle"},
       {"fix w all wall/rognon kn 1000 damp 5 zplane 0 NULL bogus 1", "bogus"},
       {"fix w all wall/rognon kn 1000 damp 5 twisting marshall zplane 0 NULL",
        "give tangential as well"},

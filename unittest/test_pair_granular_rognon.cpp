@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -426,6 +427,40 @@ TEST(Insertion, PouredGrainsFindEveryCohesivePartner)
   EXPECT_LE(lmp->atom->natoms, nfloor + 150);
 }
 
+// fix adapt grows the grains by 20% during each run: without grow the run
+// stops at the first step a radius passes its start; with grow 1.25 the
+// cutoffs cover it and every cohesive partner is found, as all pairs say
+TEST(Insertion, GrowingRadiiNeedGrowAndThenFindEveryPartner)
+{
+  std::string grains = packing();
+  // radii that change need the dynamic variant of atom_style sphere
+  grains.replace(grains.find("atom_style sphere\n"), 18, "atom_style sphere 1\n");
+  grains += "neighbor 0.02 bin\nneigh_modify every 1 delay 0 check yes\n"
+            "set type 1 diameter 1.0\nset type 2 diameter 1.4\n"
+            "variable scale equal ramp(1.0,1.2)\n"
+            "fix grow all adapt 1 atom diameter v_scale scale yes reset no\n"
+            "fix 1 all nve/sphere\ntimestep 0.002\n";
+  {
+    Lammps lmp;
+    lmp.commands(grains +
+                 "pair_style granular/rognon\n"
+                 "pair_coeff * * kn 1000 damp 0 cohesion 0.2 0.1");
+    const std::string message = lmp.error_of("run 200 post no");
+    EXPECT_NE(message.find("set pair_style granular/rognon grow"), std::string::npos) << message;
+  }
+  Lammps lmp;
+  lmp.commands(grains +
+               "pair_style granular/rognon grow 1.25\n"
+               "pair_coeff * * kn 1000 damp 0 cohesion 0.2 0.1\nrun 0 post no");
+  for (int block = 0; block < 4; block++) {
+    lmp.commands("run 100 post no");
+    expect_forces_match_all_pairs(lmp, 0.2, 0.1, 1000.0);
+  }
+  const auto radius = lmp.gather("radius", 1);
+  // each run scales the radii it starts with by 1.2
+  EXPECT_NEAR(*std::max_element(radius.begin(), radius.end()), 0.7 * std::pow(1.2, 4), 1e-9);
+}
+
 /* ----------------------------------------------------------------------
    1 rank against all ranks, and restart continuation
 ------------------------------------------------------------------------- */
@@ -477,7 +512,7 @@ TEST(Restart, UnknownCoefficientLayoutIsAnError)
   if (GcTest::comm_rank() == 0) {
     std::ifstream in(file, std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const int header[3] = {-3, 13, 4};
+    const int header[3] = {-4, 13, 4};
     const std::string pattern(reinterpret_cast<const char *>(header), sizeof(header));
     const auto where = bytes.find(pattern);
     ASSERT_NE(where, std::string::npos) << "no pair restart header in " << file;
@@ -489,8 +524,45 @@ TEST(Restart, UnknownCoefficientLayoutIsAnError)
   MPI_Barrier(MPI_COMM_WORLD);
   Lammps lmp(GcTest::one_rank());
   const std::string message = lmp.error_of("read_restart " + patched);
-  EXPECT_NE(message.find("coefficient layout version 3 with 14 values"), std::string::npos)
+  EXPECT_NE(message.find("coefficient layout version 4 with 14 values"), std::string::npos)
       << message;
+}
+
+// a file of layout 3 (before the grow setting) is read with grow 1; the
+// grow factor of a layout 4 file comes back with it (in the cutoff)
+TEST(Restart, GrowIsKeptAndLayout3FilesAreStillRead)
+{
+  const GcTest::ScratchFile original("rognon_grow", "restart"),
+      old_file("rognon_grow_layout3", "restart");
+  const std::string setup = packing() +
+      "pair_style granular/rognon grow 1.5\npair_coeff * * kn 1000 damp 5 cohesion 0.1 0.05\n";
+  double cutoff = 0.0;
+  {
+    Lammps lmp;
+    lmp.commands(setup + "run 0 post no\nwrite_restart " + original.path);
+    cutoff = lmp->force->pair->cutforce;
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (GcTest::comm_rank() == 0) {
+    std::ifstream in(original.path, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const int header[3] = {-4, 13, 4};
+    const auto where =
+        bytes.find(std::string(reinterpret_cast<const char *>(header), sizeof(header)));
+    ASSERT_NE(where, std::string::npos);
+    const int version3 = -3;
+    bytes.replace(where, sizeof(int), std::string(reinterpret_cast<const char *>(&version3), 4));
+    bytes.erase(where + 5 * sizeof(int), sizeof(double));    // after fncrit and history terms
+    std::ofstream(old_file.path, std::ios::binary) << bytes;
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  Lammps again;
+  again.commands("read_restart " + original.path + "\nrun 0 post no");
+  EXPECT_DOUBLE_EQ(again->force->pair->cutforce, cutoff);
+  Lammps old;
+  old.commands("read_restart " + old_file.path + "\nrun 0 post no");
+  // grow 1: the largest diameter plus D instead of 1.5 times it plus D
+  EXPECT_NEAR(old->force->pair->cutforce, (cutoff - 0.05) / 1.5 + 0.05, 1e-12);
 }
 
 TEST(BadInput, ErrorsNameTheOffendingKeyword)
@@ -499,6 +571,8 @@ TEST(BadInput, ErrorsNameTheOffendingKeyword)
       {"pair_style granular/rognon bogus", "bogus"},
       {"pair_style granular/rognon fncrit", "fncrit"},
       {"pair_style granular/rognon fncrit maybe", "maybe"},
+      {"pair_style granular/rognon grow 0.9", "grow must be a finite factor >= 1, got 0.9"},
+      {"pair_style granular/rognon grow", "grow"},
       {"pair_coeff * * kn 1000", "damp"},
       {"pair_coeff * * damp 10", "kn"},
       {"pair_coeff * * kn -5 damp 10", "kn"},

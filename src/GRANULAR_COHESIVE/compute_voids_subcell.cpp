@@ -14,6 +14,7 @@
 #include "grid3d.h"
 #include "memory.h"
 #include "neighbor.h"
+#include "region.h"
 #include "update.h"
 #include "void_grid.h"
 
@@ -31,6 +32,7 @@ enum { FV, NVC, NC, NDV, NSTRUCT, LARGEST, STRUCT_FRACTION, NPERCOLATING, NVALUE
 
 /* ----------------------------------------------------------------------
    compute ID group voids/subcell [size s] [threshold n] [connectivity 6|26]
+                                  [region ID]
 ------------------------------------------------------------------------- */
 
 ComputeVoidsSubcell::ComputeVoidsSubcell(LAMMPS *lmp, int narg, char **arg) :
@@ -54,6 +56,10 @@ ComputeVoidsSubcell::ComputeVoidsSubcell(LAMMPS *lmp, int narg, char **arg) :
       if ((connectivity != 6) && (connectivity != 26))
         error->all(FLERR, "Compute voids/subcell connectivity must be 6 or 26, got {}",
                    arg[iarg + 1]);
+    } else if (strcmp(arg[iarg], "region") == 0) {
+      if (!domain->get_region_by_id(arg[iarg + 1]))
+        error->all(FLERR, "Compute voids/subcell region {} does not exist", arg[iarg + 1]);
+      idregion = arg[iarg + 1];
     } else
       error->all(FLERR, "Unknown compute voids/subcell keyword {}", arg[iarg]);
     iarg += 2;
@@ -127,8 +133,8 @@ void ComputeVoidsSubcell::delete_label_grid()
 void ComputeVoidsSubcell::init()
 {
   if (!atom->radius_flag) error->all(FLERR, "Compute voids/subcell requires atom attribute radius");
-  if (!domain->xperiodic || !domain->yperiodic || !domain->zperiodic)
-    error->all(FLERR, "Compute voids/subcell requires a periodic box");
+  if (!idregion.empty() && !domain->get_region_by_id(idregion))
+    error->all(FLERR, "Compute voids/subcell region {} does not exist", idregion);
   if (comm->layout == Comm::LAYOUT_TILED)
     error->all(FLERR, "Compute voids/subcell does not support comm_style tiled");
 
@@ -191,7 +197,8 @@ Brick ComputeVoidsSubcell::bricks(const int *n, std::vector<Brick> &neighbors) c
       int lo, hi;
       slot_range(comm, d, loc, n[d], lo, hi);
       if (lo > hi) continue;
-      for (int image = -1; image <= 1; image++)
+      const int images = domain->periodicity[d] ? 1 : 0;
+      for (int image = -images; image <= images; image++)
         if ((lo + image * n[d] <= mine.hi[d] + 1) && (hi + image * n[d] >= mine.lo[d] - 1)) {
           touching[d].push_back(loc);
           break;
@@ -222,7 +229,22 @@ void ComputeVoidsSubcell::compute_vector()
   std::vector<Brick> neighbors;
   const Brick mine = bricks(n, neighbors);
   VoidGrid &grid = *void_grid;
-  grid.reset(n, mine, neighbors, domain->boxlo, domain->prd);
+  const bool periodic[3] = {domain->xperiodic != 0, domain->yperiodic != 0, domain->zperiodic != 0};
+  grid.reset(n, periodic, mine, neighbors, domain->boxlo, domain->prd);
+  if (!idregion.empty()) {
+    // only the subcells whose centre lies in the region
+    auto *region = domain->get_region_by_id(idregion);
+    region->prematch();
+    double h[3];
+    for (int d = 0; d < 3; d++) h[d] = domain->prd[d] / n[d];
+    for (int k = mine.lo[2]; k <= mine.hi[2]; k++)
+      for (int j = mine.lo[1]; j <= mine.hi[1]; j++)
+        for (int i = mine.lo[0]; i <= mine.hi[0]; i++)
+          if (!region->match(domain->boxlo[0] + (i + 0.5) * h[0],
+                             domain->boxlo[1] + (j + 0.5) * h[1],
+                             domain->boxlo[2] + (k + 0.5) * h[2]))
+            grid.exclude(i, j, k);
+  }
   const int nlocal = atom->nlocal, nall = atom->nlocal + atom->nghost;
   for (int i = 0; i < nall; i++)
     if ((atom->mask[i] & groupbit) && ((i < nlocal) || !grid.folded_image(atom->x[i])))
@@ -238,7 +260,7 @@ void ComputeVoidsSubcell::compute_vector()
     labels_step = update->ntimestep;
   }
 
-  vector[FV] = static_cast<double>(s.nvoid_cells) / static_cast<double>(s.ncells);
+  vector[FV] = (s.ncells > 0) ? static_cast<double>(s.nvoid_cells) / s.ncells : 0.0;
   vector[NVC] = static_cast<double>(s.nvoid_cells);
   vector[NC] = static_cast<double>(s.ncells);
   vector[NDV] = static_cast<double>(s.nvoids);

@@ -14,6 +14,7 @@ ComputeStyle(voids/subcell,ComputeVoidsSubcell);
 #include "compute.h"
 #include "void_grid.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -36,9 +37,10 @@ class ComputeVoidsSubcell : public Compute {
   const GranularCohesive::VoidGrid::Traffic &merge_traffic() const { return void_grid->traffic(); }
 
  private:
-  double subcell;      // requested subcell side
-  int threshold;       // subcells of a structural void
-  int connectivity;    // 6 or 26
+  double subcell;          // requested subcell side
+  int threshold;           // subcells of a structural void
+  int connectivity;        // 6 or 26
+  std::string idregion;    // only subcells whose centre is in it, "" = all
 
   // the grid of the per-subcell void labels, set up for the box at the start
   // of a run (dump grid needs one grid size for the whole run)

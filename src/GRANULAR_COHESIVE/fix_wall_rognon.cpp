@@ -88,15 +88,7 @@ FixWallRognon::FixWallRognon(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Fix wall/rognon fncrit must be net or shifted, got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "wiggle") == 0) {
-      if (iarg + 2 >= narg) utils::missing_cmd_args(FLERR, "fix wall/rognon wiggle", error);
-      amplitude = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      period = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      if (!std::isfinite(amplitude))
-        error->all(FLERR, "Fix wall/rognon wiggle amplitude must be finite, got {}", arg[iarg + 1]);
-      if (!(period > 0.0) || !std::isfinite(period))
-        error->all(FLERR, "Fix wall/rognon wiggle period must be > 0, got {}", arg[iarg + 2]);
-      wiggle = 1;
-      iarg += 3;
+      iarg += set_wiggle(narg - iarg, &arg[iarg]);
     } else
       error->all(FLERR, "Unknown fix wall/rognon keyword {}", arg[iarg]);
   }
@@ -110,7 +102,6 @@ FixWallRognon::FixWallRognon(LAMMPS *lmp, int narg, char **arg) :
   create_attribute = 1;
 
   dt = update->dt;
-  wiggle_origin = current_time();
   param = own;
   wall_force[0] = wall_force[1] = wall_force[2] = 0.0;
 
@@ -283,21 +274,63 @@ double FixWallRognon::memory_usage()
 }
 
 /* ----------------------------------------------------------------------
-   global restart: the time origin of the wiggle
+   wiggle A PERIOD (the fix command or fix_modify): the planes oscillate
+   from rest at the current time; A = 0 stops them.  Returns the arguments
+   used.
+------------------------------------------------------------------------- */
+
+int FixWallRognon::set_wiggle(int narg, char **arg)
+{
+  if (narg < 3) utils::missing_cmd_args(FLERR, "fix wall/rognon wiggle", error);
+  const double a = utils::numeric(FLERR, arg[1], false, lmp);
+  const double p = utils::numeric(FLERR, arg[2], false, lmp);
+  if (!std::isfinite(a))
+    error->all(FLERR, "Fix wall/rognon wiggle amplitude must be finite, got {}", arg[1]);
+  if (!(p > 0.0) || !std::isfinite(p))
+    error->all(FLERR, "Fix wall/rognon wiggle period must be > 0, got {}", arg[2]);
+  amplitude = a;
+  period = p;
+  wiggle = (a != 0.0) ? 1 : 0;
+  wiggle_origin = current_time();
+  return 3;
+}
+
+/* ----------------------------------------------------------------------
+   fix_modify ID wiggle A PERIOD: a new oscillation, from rest now, with the
+   contact records kept (taps of one floor)
+------------------------------------------------------------------------- */
+
+int FixWallRognon::modify_param(int narg, char **arg)
+{
+  if (strcmp(arg[0], "wiggle") == 0) return set_wiggle(narg, arg);
+  return 0;
+}
+
+/* ----------------------------------------------------------------------
+   global restart: the wiggle (a negative count, then time origin,
+   amplitude, period); files before fix_modify wiggle hold the origin only
 ------------------------------------------------------------------------- */
 
 void FixWallRognon::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    const int size = sizeof(double);
+    const double values[4] = {-3.0, wiggle_origin, amplitude, period};
+    const int size = sizeof(values);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(&wiggle_origin, sizeof(double), 1, fp);
+    fwrite(values, sizeof(double), 4, fp);
   }
 }
 
 void FixWallRognon::restart(char *buf)
 {
-  wiggle_origin = reinterpret_cast<double *>(buf)[0];
+  const auto *values = reinterpret_cast<double *>(buf);
+  if (values[0] == -3.0) {
+    wiggle_origin = values[1];
+    amplitude = values[2];
+    period = values[3];
+    wiggle = (amplitude != 0.0) ? 1 : 0;
+  } else
+    wiggle_origin = values[0];
 }
 
 /* ----------------------------------------------------------------------

@@ -25,6 +25,7 @@ class FixWallRognon : public Fix {
   void setup(int) override;
   void post_force(int) override;
   void reset_dt() override;
+  int modify_param(int, char **) override;
   double compute_vector(int) override;
   double memory_usage() override;
 
@@ -51,6 +52,7 @@ class FixWallRognon : public Fix {
   int shifted;    // fncrit: 1 shifted, 0 net, -1 (default) that of pair granular/rognon
   int wiggle;     // 1: planes oscillate along their normal
   double amplitude, period, wiggle_origin;
+  int set_wiggle(int, char **);
   double dt;
   double **history;    // per-atom contact record
   double wall_force[3], wall_force_all[3];

@@ -72,7 +72,7 @@ static constexpr double BIG = std::numeric_limits<double>::max();
 
 PairGranularRognon::PairGranularRognon(LAMMPS *lmp) :
     Pair(lmp), param(nullptr), fix_rolling(nullptr), fix_twisting(nullptr), fix_dummy(nullptr),
-    fix_history(nullptr), maxrad(nullptr)
+    fix_history(nullptr), maxrad(nullptr), radius_growth(1.0), check_radius_every_step(0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_granular_cohesive);
 
@@ -147,11 +147,13 @@ void PairGranularRognon::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style granular/rognon [fncrit net|shifted]
+   pair_style granular/rognon [fncrit net|shifted] [grow G]
 ------------------------------------------------------------------------- */
 
 void PairGranularRognon::settings(int narg, char **arg)
 {
+  fncrit_mode = FNCRIT_NET;
+  radius_growth = 1.0;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "fncrit") == 0) {
@@ -163,6 +165,13 @@ void PairGranularRognon::settings(int narg, char **arg)
         fncrit_mode = FNCRIT_NET;
       else
         error->all(FLERR, "Unknown pair_style granular/rognon fncrit value {}: use shifted or net",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "grow") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style granular/rognon grow", error);
+      radius_growth = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(radius_growth >= 1.0) || !std::isfinite(radius_growth))
+        error->all(FLERR, "Pair_style granular/rognon grow must be a finite factor >= 1, got {}",
                    arg[iarg + 1]);
       iarg += 2;
     } else
@@ -356,6 +365,9 @@ void PairGranularRognon::init_style()
     }
   }
   MPI_Allreduce(onerad.data(), maxrad, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  for (int itype = 1; itype <= ntypes; itype++) maxrad[itype] *= radius_growth;
+  // fix adapt changes radii at any step, not only where the list is rebuilt
+  check_radius_every_step = modify->get_fix_by_style("^adapt").empty() ? 0 : 1;
 }
 
 /* ----------------------------------------------------------------------
@@ -532,14 +544,18 @@ void PairGranularRognon::compute(int eflag, int vflag)
 
   // a radius grown past the one used for the type-based cutoff would let
   // cohesive partners slip through the neighbor list
-  if (any_range && (neighbor->ago == 0)) {
+  if (any_range && ((neighbor->ago == 0) || check_radius_every_step)) {
     const int nlocal = atom->nlocal;
-    for (int i = 0; i < nlocal; i++)
-      if (atom->radius[i] > maxrad[atom->type[i]])
+    for (int i = 0; i < nlocal; i++) {
+      const int itype = atom->type[i];
+      if (atom->radius[i] > maxrad[itype])
         error->one(FLERR,
-                   "Pair granular/rognon: radius {} of atom {} exceeds the largest radius {} of "
-                   "type {} at the start of the run",
-                   atom->radius[i], atom->tag[i], maxrad[atom->type[i]], atom->type[i]);
+                   "Pair granular/rognon: radius {} of atom {} exceeds {}, the largest radius of "
+                   "type {} at the start of the run times grow {}: for radii that grow during a "
+                   "run (fix adapt) set pair_style granular/rognon grow {:.4g} or more",
+                   atom->radius[i], atom->tag[i], maxrad[itype], itype, radius_growth,
+                   radius_growth * atom->radius[i] / maxrad[itype]);
+    }
   }
 
   static constexpr auto loops = make_contact_loops(std::make_index_sequence<32>());
@@ -764,13 +780,14 @@ void PairGranularRognon::eval()
 /* ----------------------------------------------------------------------
    restart: a header (minus the layout version, values and flags per
    coefficient set), the global settings, then the coefficients of every set
-   I <= J.  Layout 3 has the rolling and twisting terms given in pair_coeff
+   I <= J.  Layout 4 adds the radius growth factor (grow) to the settings;
+   layout 3 has the rolling and twisting terms given in pair_coeff
    (the fixes' values are not stored: the fixes are defined again); layout 2
    has 7 values and 2 flags; files of layout 1 had no header and start with
    fncrit_mode >= 0.
 ------------------------------------------------------------------------- */
 
-static constexpr int RESTART_VERSION = 3;
+static constexpr int RESTART_VERSION = 4;
 static constexpr int RESTART_VALUES = 13, RESTART_FLAGS = 4;
 static constexpr int RESTART_VALUES_V2 = 7, RESTART_FLAGS_V2 = 2;
 enum { RESTART_TWIST_NONE = 0, RESTART_TWIST_MARSHALL = 1, RESTART_TWIST_SDS = 2 };
@@ -781,6 +798,7 @@ void PairGranularRognon::write_restart_settings(FILE *fp)
   fwrite(header, sizeof(int), 3, fp);
   fwrite(&fncrit_mode, sizeof(int), 1, fp);
   fwrite(&history_terms, sizeof(int), 1, fp);
+  fwrite(&radius_growth, sizeof(double), 1, fp);
 }
 
 void PairGranularRognon::read_restart_settings(FILE *fp)
@@ -792,8 +810,8 @@ void PairGranularRognon::read_restart_settings(FILE *fp)
     if (first < 0) {
       int counts[2];
       utils::sfread(FLERR, counts, sizeof(int), 2, fp, nullptr, error);
-      const bool known = (-first == RESTART_VERSION && counts[0] == RESTART_VALUES &&
-                          counts[1] == RESTART_FLAGS) ||
+      const bool known = ((-first == RESTART_VERSION || -first == 3) &&
+                          counts[0] == RESTART_VALUES && counts[1] == RESTART_FLAGS) ||
           (-first == 2 && counts[0] == RESTART_VALUES_V2 && counts[1] == RESTART_FLAGS_V2);
       if (!known)
         error->one(FLERR,
@@ -805,8 +823,11 @@ void PairGranularRognon::read_restart_settings(FILE *fp)
     } else
       fncrit_mode = first;
     utils::sfread(FLERR, &restart_history_terms, sizeof(int), 1, fp, nullptr, error);
+    radius_growth = 1.0;
+    if (-first >= 4) utils::sfread(FLERR, &radius_growth, sizeof(double), 1, fp, nullptr, error);
   }
   MPI_Bcast(&fncrit_mode, 1, MPI_INT, 0, world);
+  MPI_Bcast(&radius_growth, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(restart_layout.data(), 2, MPI_INT, 0, world);
   // the history fix is created anew by init_style(), which checks that the
   // friction terms match the record layout of the restart file

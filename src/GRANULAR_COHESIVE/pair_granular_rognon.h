@@ -72,8 +72,12 @@ class PairGranularRognon : public Pair {
   class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;
 
-  // largest radius of each type, for the type-based neighbor cutoffs
+  // largest radius of each type, for the type-based neighbor cutoffs: at
+  // the start of the run (with the grains fix pour / deposit will insert)
+  // times radius_growth, the growth allowed during the run (fix adapt)
   double *maxrad;
+  double radius_growth;
+  int check_radius_every_step;    // radii may change between reneighborings
 
   int neighprev;    // search start for single()
 

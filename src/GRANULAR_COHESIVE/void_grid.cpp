@@ -196,8 +196,9 @@ std::vector<int64_t> send_to_label_owners(MPI_Comm comm, const std::vector<int64
 
 /* ---------------------------------------------------------------------- */
 
-void VoidGrid::reset(const int n[3], const Brick &mine, const std::vector<Brick> &neighbors,
-                     const double boxlo[3], const double prd[3])
+void VoidGrid::reset(const int n[3], const bool periodic[3], const Brick &mine,
+                     const std::vector<Brick> &neighbors, const double boxlo[3],
+                     const double prd[3])
 {
   int64_t nlocal = 1;
   for (int d = 0; d < 3; d++) {
@@ -208,10 +209,12 @@ void VoidGrid::reset(const int n[3], const Brick &mine, const std::vector<Brick>
     boxlo_[d] = boxlo[d];
     h_[d] = prd[d] / n[d];
     hinv_[d] = n[d] / prd[d];
-    spans_[d] = (size_[d] == n[d]);
+    periodic_[d] = periodic[d];
+    folds_[d] = periodic[d] && (size_[d] == n[d]);
     nlocal *= size_[d];
   }
   filled_.assign(nlocal, 0);
+  nexcluded_ = 0;
   neighbors_ = neighbors;
 }
 
@@ -219,13 +222,13 @@ void VoidGrid::reset(const int n[3], const Brick &mine, const std::vector<Brick>
 
 void VoidGrid::mark_sphere(const double *x, double r)
 {
-  // subcells the sphere's bounding box covers: unwrapped along a dimension my
-  // brick spans (periodic images fold back), clipped to my brick otherwise
+  // subcells the sphere's bounding box covers: unwrapped along a periodic
+  // dimension my brick spans (images fold back), clipped to my brick otherwise
   int first[3], last[3];
   for (int d = 0; d < 3; d++) {
     first[d] = static_cast<int>(std::floor((x[d] - r - boxlo_[d]) * hinv_[d]));
     last[d] = static_cast<int>(std::floor((x[d] + r - boxlo_[d]) * hinv_[d]));
-    if (!spans_[d]) {
+    if (!folds_[d]) {
       first[d] = std::max(first[d], lo_[d]);
       last[d] = std::min(last[d], hi_[d]);
       if (first[d] > last[d]) return;
@@ -245,7 +248,7 @@ void VoidGrid::mark_sphere(const double *x, double r)
       const double g = std::max(0.0, std::max(cell_lo - x[d], x[d] - cell_hi));
       gapsq_[d][i - first[d]] = g * g;
       int folded = i;    // a sphere reaches at most a few boxes away: no division
-      if (spans_[d]) {
+      if (folds_[d]) {
         while (folded < 0) folded += n_[d];
         while (folded >= n_[d]) folded -= n_[d];
       }
@@ -262,7 +265,7 @@ void VoidGrid::mark_sphere(const double *x, double r)
       unsigned char *row =
           &filled_[(static_cast<int64_t>(offset_[2][k]) * size_[1] + offset_[1][j]) * size_[0]];
       for (int i = 0; i <= last[0] - first[0]; i++)
-        row[offset_[0][i]] |= static_cast<unsigned char>(gyz + gapsq_[0][i] < rsq);    // no branch
+        row[offset_[0][i]] |= static_cast<unsigned char>(gyz + gapsq_[0][i] < rsq);    // FILLED
     }
   }
 }
@@ -286,7 +289,7 @@ double VoidGrid::memory_usage() const
 bool VoidGrid::folded_image(const double *x) const
 {
   for (int d = 0; d < 3; d++)
-    if (spans_[d] && ((x[d] < boxlo_[d]) || (x[d] >= boxlo_[d] + n_[d] * h_[d]))) return true;
+    if (folds_[d] && ((x[d] < boxlo_[d]) || (x[d] >= boxlo_[d] + n_[d] * h_[d]))) return true;
   return false;
 }
 
@@ -307,14 +310,16 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
           offsets.push_back({di, dj, dk});
       }
   // periodic index of i in [-1, n] and the box image it lies in: tables
-  // instead of a modulo per neighbor
+  // instead of a modulo per neighbor; along a bounded dimension -1 and n stay
+  // outside the grid (no subcell's brick holds them)
   std::vector<int> wrapped[3], image[3];
   for (int d = 0; d < 3; d++) {
     wrapped[d].resize(n_[d] + 2);
     image[d].resize(n_[d] + 2);
     for (int i = -1; i <= n_[d]; i++) {
-      wrapped[d][i + 1] = ((i % n_[d]) + n_[d]) % n_[d];
-      image[d][i + 1] = (i < 0) ? -1 : (i >= n_[d] ? 1 : 0);
+      const bool outside = (i < 0) || (i >= n_[d]);
+      wrapped[d][i + 1] = periodic_[d] ? ((i % n_[d]) + n_[d]) % n_[d] : i;
+      image[d][i + 1] = (periodic_[d] && outside) ? ((i < 0) ? -1 : 1) : 0;
     }
   }
   // the neighbor of subcell (i, j, k) at offset o, wrapped into the grid, and
@@ -381,7 +386,14 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
   ghost_image_.assign(ghost_label_.size(), pack({0, 0, 0}));
 
   const Brick me{-1, {lo_[0], lo_[1], lo_[2]}, {hi_[0], hi_[1], hi_[2]}};
-  const std::vector<Winding> shifts = image_shifts();
+  std::vector<Winding> shifts = image_shifts();    // the images the grid has
+  shifts.erase(std::remove_if(shifts.begin(), shifts.end(),
+                              [&](const Winding &w) {
+                                for (int d = 0; d < 3; d++)
+                                  if ((w[d] != 0) && !periodic_[d]) return true;
+                                return false;
+                              }),
+               shifts.end());
   std::vector<HaloPeer> peers;
   std::size_t nsend = 0, nrecv = 0;
   for (const Brick &other : neighbors_) {
@@ -563,7 +575,7 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
     v.percolates = v.percolates || received[m + 2];
   }
 
-  int64_t counts[5] = {nvoid_local, static_cast<int64_t>(void_of.size()), 0, 0, 0};
+  int64_t counts[6] = {nvoid_local, static_cast<int64_t>(void_of.size()), 0, 0, 0, nexcluded_};
   int64_t largest = 0;
   for (const auto &entry : void_of) {
     const Part &v = entry.second;
@@ -574,10 +586,10 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
     }
     if (v.percolates) counts[4]++;
   }
-  int64_t totals[5];
-  MPI_Allreduce(counts, totals, 5, GRID_INDEX_TYPE, MPI_SUM, comm_);
+  int64_t totals[6];
+  MPI_Allreduce(counts, totals, 6, GRID_INDEX_TYPE, MPI_SUM, comm_);
   Summary s{};
-  s.ncells = static_cast<int64_t>(n_[0]) * n_[1] * n_[2];
+  s.ncells = static_cast<int64_t>(n_[0]) * n_[1] * n_[2] - totals[5];
   s.nvoid_cells = totals[0];
   s.nvoids = totals[1];
   s.nstructural = totals[2];

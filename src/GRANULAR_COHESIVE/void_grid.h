@@ -1,8 +1,8 @@
 /* -*- c++ -*- ----------------------------------------------------------
    GRANULAR_COHESIVE package for LAMMPS
 
-   VoidGrid: a periodic grid of subcells distributed over MPI ranks in
-   bricks.  Each rank marks the subcells of its brick that intersect a
+   VoidGrid: a grid of subcells, periodic or bounded along each dimension,
+   distributed over MPI ranks in bricks.  Each rank marks the subcells of its brick that intersect a
    particle core, labels the connected components of the remaining (void)
    subcells, and the ranks merge the labels across brick faces by label
    propagation: in rounds, every rank sends the labels of its face
@@ -47,7 +47,7 @@ namespace GranularCohesive {
   class VoidGrid {
    public:
     struct Summary {
-      int64_t ncells;              // subcells in the grid
+      int64_t ncells;              // subcells in the grid, excluded ones not counted
       int64_t nvoid_cells;         // void subcells
       int64_t nvoids;              // distinct voids (connected components)
       int64_t nstructural;         // voids of at least `threshold` subcells
@@ -65,22 +65,31 @@ namespace GranularCohesive {
 
     explicit VoidGrid(MPI_Comm comm) : comm_(comm), traffic_{0, 0, 0} {}
 
-    // start an evaluation on an empty grid: n subcells per dimension; mine: my
-    // brick; neighbors: the other ranks' bricks that touch mine or its periodic
+    // start an evaluation on an empty grid: n subcells per dimension; periodic:
+    // whether the grid wraps around along each dimension; mine: my brick;
+    // neighbors: the other ranks' bricks that touch mine or its periodic
     // images (faces, edges or corners; a rank once, an empty brick never);
-    // boxlo, prd: the periodic box.  The buffers keep their memory from one
-    // evaluation to the next.
-    void reset(const int n[3], const Brick &mine, const std::vector<Brick> &neighbors,
-               const double boxlo[3], const double prd[3]);
+    // boxlo, prd: the box.  The buffers keep their memory from one evaluation
+    // to the next.
+    void reset(const int n[3], const bool periodic[3], const Brick &mine,
+               const std::vector<Brick> &neighbors, const double boxlo[3], const double prd[3]);
+
+    // leave subcell (i, j, k) of my brick out of the analysis: neither void
+    // nor counted (outside a region)
+    void exclude(int i, int j, int k)
+    {
+      filled_[local_index(i, j, k)] = EXCLUDED;
+      nexcluded_++;
+    }
 
     // mark the subcells of my brick that a sphere of radius r at x intersects;
-    // x may lie outside the box.  Along a dimension my brick spans entirely
-    // the sphere's periodic images are marked with it; along the others
-    // they must be passed as spheres of their own (ghost atoms).
+    // x may lie outside the box.  Along a periodic dimension my brick spans
+    // entirely the sphere's periodic images are marked with it; along the
+    // others they must be passed as spheres of their own (ghost atoms).
     void mark_sphere(const double *x, double r);
 
-    // true for a periodic image (outside the box) along a dimension my brick
-    // spans: mark_sphere() of the original marks its subcells already
+    // true for a periodic image (outside the box) along a periodic dimension
+    // my brick spans: mark_sphere() of the original marks its subcells already
     bool folded_image(const double *x) const;
 
     // collective: label the voids; connectivity 6 or 26
@@ -102,8 +111,11 @@ namespace GranularCohesive {
     MPI_Comm comm_;
     int n_[3], lo_[3], hi_[3], size_[3];
     double boxlo_[3], h_[3], hinv_[3];
-    bool spans_[3];    // my brick holds every subcell along this dimension
-    std::vector<unsigned char> filled_;
+    bool periodic_[3];
+    bool folds_[3];    // periodic, and my brick holds every subcell along it
+    enum : unsigned char { FILLED = 1, EXCLUDED = 2 };
+    std::vector<unsigned char> filled_;    // FILLED and EXCLUDED bits, 0 = void
+    int64_t nexcluded_ = 0;
     // mark_sphere's per-dimension tables: squared distances, brick indices
     std::vector<double> gapsq_[3];
     std::vector<int> offset_[3];
