@@ -182,7 +182,7 @@ add_followup_example_test(settling_resume settling_restart ${np} ${GC_EXAMPLES}/
   -var nrestart 2000 -var resume 2000)
 # a short pour into a small box, then two taps of the bed it wrote
 add_example_test(pouring ${np} ${GC_EXAMPLES}/pouring/in.pour
-  "bed: model 4 n 60 phi = 0[.][0-9]" -var potentials ${PROJECT_SOURCE_DIR}/potentials -var n 60
+  "bed: model 4 n 60 phi = 0[.][0-9].*\n(.*\n)*bed voids: f_v = 0[.][0-9]+ N_dv = [0-9]+" -var potentials ${PROJECT_SOURCE_DIR}/potentials -var n 60
   -var side 5 -var tsettle 20 -var nthermo 1000)
 add_followup_example_test(tapping pouring ${np} ${GC_EXAMPLES}/pouring/in.tap
   "tapped: model 4 taps 2 Gamma 3.0 phi = 0[.][0-9]" -var potentials ${PROJECT_SOURCE_DIR}/potentials
