@@ -73,6 +73,19 @@ Shells direct_shells(const std::vector<double> &x, const double *prd, int nbins)
   return out;
 }
 
+// the shells of compute "sq" of a LAMMPS set up by `input`, and the direct sum
+struct Comparison {
+  Shells fft, direct;
+};
+Comparison against_direct_sum(Lammps &lmp, const std::string &input)
+{
+  lmp.commands(input + "\nrun 0 post no");
+  Comparison c;
+  c.fft = fft_shells(lmp, "sq");
+  c.direct = direct_shells(lmp.gather("x"), lmp->domain->prd, c.fft.q.size());
+  return c;
+}
+
 std::string box(double lx, double ly, double lz)
 {
   return fmt::format("units lj\natom_style sphere\natom_modify map array\n"
@@ -98,11 +111,10 @@ double largest_relative_difference(const Shells &fft, const Shells &direct)
 TEST(StructureFactor, LatticeHasBraggPeaksAtTheRightWaveNumber)
 {
   Lammps lmp;
-  lmp.commands(box(8) +
-               "lattice sc 1.0\ncreate_atoms 1 box\n"
-               "compute sq all structure/factor grid 64\nrun 0 post no");
-  auto fft = fft_shells(lmp, "sq");
-  auto direct = direct_shells(lmp.gather("x"), lmp->domain->prd, fft.q.size());
+  const auto [fft, direct] = against_direct_sum(lmp,
+                                                box(8) +
+                                                    "lattice sc 1.0\ncreate_atoms 1 box\n"
+                                                    "compute sq all structure/factor grid 64");
   ASSERT_EQ(fft.q.size(), 8u);    // shells of 2 pi / 8 up to a quarter of the Nyquist of 64
   double worst = 0.0;
   for (std::size_t b = 0; b < fft.q.size(); b++) {
@@ -124,11 +136,10 @@ TEST(StructureFactor, LatticeHasBraggPeaksAtTheRightWaveNumber)
 TEST(StructureFactor, IdealGasMatchesTheDirectSum)
 {
   Lammps lmp;
-  lmp.commands(box(12) +
-               "create_atoms 1 random 3000 41 NULL\n"
-               "compute sq all structure/factor grid 64\nrun 0 post no");
-  auto fft = fft_shells(lmp, "sq");
-  auto direct = direct_shells(lmp.gather("x"), lmp->domain->prd, fft.q.size());
+  const auto [fft, direct] = against_direct_sum(lmp,
+                                                box(12) +
+                                                    "create_atoms 1 random 3000 41 NULL\n"
+                                                    "compute sq all structure/factor grid 64");
   double mean = 0.0, worst = 0.0;
   for (std::size_t b = 0; b < fft.q.size(); b++) {
     EXPECT_NEAR(fft.s[b], direct.s[b], 0.02 * direct.s[b]) << "shell " << b;
@@ -146,11 +157,10 @@ TEST(StructureFactor, IdealGasMatchesTheDirectSum)
 TEST(StructureFactor, NonCubicBoxMatchesTheDirectSum)
 {
   Lammps lmp;
-  lmp.commands(box(12, 8, 6) +
-               "create_atoms 1 random 1500 5 NULL\n"
-               "compute sq all structure/factor grid 48\nrun 0 post no");
-  auto fft = fft_shells(lmp, "sq");
-  auto direct = direct_shells(lmp.gather("x"), lmp->domain->prd, fft.q.size());
+  const auto [fft, direct] = against_direct_sum(lmp,
+                                                box(12, 8, 6) +
+                                                    "create_atoms 1 random 1500 5 NULL\n"
+                                                    "compute sq all structure/factor grid 48");
   ASSERT_EQ(fft.q.size(), 6u);    // pi 48 / 12 / 4 = pi over 2 pi / 12
   for (std::size_t b = 0; b < fft.q.size(); b++) {
     EXPECT_DOUBLE_EQ(fft.count[b], direct.count[b]) << "shell " << b;

@@ -44,6 +44,20 @@ std::string empty_box(double lx, double ly, double lz)
                      lx, ly, lz);
 }
 
+// side of a cube holding n grains (half of diameter 1.0, half of 1.4) at
+// packing fraction phi, and the commands that place them at random
+double bidisperse_side(int n, double phi)
+{
+  return std::cbrt(n * 39.0 * 3.14159265358979 / (125.0 * phi));
+}
+std::string bidisperse_grains(int n, int seed_small, int seed_big)
+{
+  return fmt::format("create_atoms 1 random {} {} NULL\nset group all diameter 1.0\n"
+                     "group small type 1\ncreate_atoms 1 random {} {} NULL\n"
+                     "group big subtract all small\nset group big diameter 1.4\n",
+                     n / 2, seed_small, n - n / 2, seed_big);
+}
+
 // grains of radius r at the centres of all unit subcells of an L^3 box,
 // except those listed; returns the create_atoms commands
 std::string filled_but(int L, double r, const std::vector<std::array<int, 3>> &holes)
@@ -343,16 +357,10 @@ TEST_P(VoidsRandom, MatchTheAllPairsReference)
   if (nprocs == 16) grids = {"processors 4 2 2", "processors 16 1 1", "processors 2 2 4"};
   for (const auto &grid : grids) {
     // 300 grains, half of diameter 1.4; nominal packing fraction phi
-    const double L = std::cbrt(300 * 39.0 * 3.14159265358979 / (125.0 * phi));
+    const double L = bidisperse_side(300, phi);
     Lammps lmp;
-    lmp.commands(grid + "\n" + empty_box(L, L, L));
-    lmp.commands("create_atoms 1 random 150 8317 NULL\n"
-                 "set group all diameter 1.0\n"
-                 "group small type 1\n");
-    lmp.commands("create_atoms 1 random 150 9421 NULL\n"
-                 "group big subtract all small\n"
-                 "set group big diameter 1.4\n"
-                 "compute v6 all voids/subcell threshold 10\n"
+    lmp.commands(grid + "\n" + empty_box(L, L, L) + bidisperse_grains(300, 8317, 9421));
+    lmp.commands("compute v6 all voids/subcell threshold 10\n"
                  "compute v26 all voids/subcell connectivity 26 threshold 3\n"
                  "compute half all voids/subcell size 0.5 threshold 20\n"
                  "run 0 post no");
@@ -446,13 +454,11 @@ TEST_P(VoidsBed, MatchTheReferenceInARegion)
   if (nprocs == 8) grids = {"processors 2 2 2", "processors 1 1 8"};
   if (nprocs == 16) grids = {"processors 2 2 4", "processors 1 1 16"};
   for (const auto &grid : grids) {
-    const double L = std::cbrt(300 * 39.0 * 3.14159265358979 / (125.0 * phi));
+    const double L = bidisperse_side(300, phi);
     Lammps lmp;
     lmp.commands(grid + "\nunits lj\natom_style sphere\natom_modify map array\nboundary p p f\n" +
                  fmt::format("region box block 0 {0} 0 {0} 0 {0}\ncreate_box 1 box\n", L) +
-                 "create_atoms 1 random 150 8317 NULL\nset group all diameter 1.0\n"
-                 "group small type 1\ncreate_atoms 1 random 150 9421 NULL\n"
-                 "group big subtract all small\nset group big diameter 1.4\n" +
+                 bidisperse_grains(300, 8317, 9421) +
                  fmt::format("region slab block INF INF INF INF {} {}\n", 0.23 * L, 0.81 * L) +
                  "compute all6 all voids/subcell\n"
                  "compute slab6 all voids/subcell region slab\n"
@@ -496,12 +502,9 @@ namespace {
 std::vector<double> random_labels(MPI_Comm comm, double phi,
                                   LAMMPS_NS::GranularCohesive::VoidGrid::Traffic &traffic)
 {
-  const double L = std::cbrt(600 * 39.0 * 3.14159265358979 / (125.0 * phi));
+  const double L = bidisperse_side(600, phi);
   Lammps lmp(comm);
-  lmp.commands(empty_box(L, L, L) +
-               "create_atoms 1 random 300 311 NULL\nset group all diameter 1.0\n"
-               "group small type 1\ncreate_atoms 1 random 300 733 NULL\n"
-               "group big subtract all small\nset group big diameter 1.4\n"
+  lmp.commands(empty_box(L, L, L) + bidisperse_grains(600, 311, 733) +
                "compute v all voids/subcell\nrun 0 post no");
   // the style is in the plugin, which this test does not link: no dynamic_cast
   auto *compute =
