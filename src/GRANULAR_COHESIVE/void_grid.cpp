@@ -57,18 +57,6 @@ class DenseNodes {
   std::vector<WindingNode> &nodes_;
 };
 
-// arbitrary int64 keys (void labels), created when first used
-class SparseNodes {
- public:
-  WindingNode &node(int64_t a)
-  {
-    return nodes_.try_emplace(a, WindingNode{a, {0, 0, 0}, false}).first->second;
-  }
-
- private:
-  std::unordered_map<int64_t, WindingNode> nodes_;
-};
-
 // Union-find whose elements know the image of their copy relative to their
 // root's copy.  Joining two elements of one set at different images closes a
 // loop around the periodic box: that set percolates.  The smaller key of two
