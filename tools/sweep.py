@@ -168,9 +168,10 @@ def write_results(path, runs, grid_names=()):
         return tuple(str(row[c]) if isinstance(row[c], str) else f"{row[c]:g}"
                      for c in key_columns)
 
-    if path.exists() and path.read_text(encoding="utf-8").split("\n", 1)[0] == "\t".join(columns):
+    earlier = read_results(path) if path.exists() else []
+    if earlier and tuple(earlier[0]) == columns:
         ours = {key(row) for row in rows}
-        rows += [row for row in read_results(path) if key(row) not in ours]
+        rows += [row for row in earlier if key(row) not in ours]
     # written aside and renamed: array tasks that finish together never mix their tables
     partial = path.with_name(f".{path.name}.{os.getpid()}")
     with open(partial, "w", encoding="utf-8") as handle:
