@@ -128,19 +128,28 @@ std::vector<Winding> image_shifts()
   return shifts;
 }
 
-// the subcells of brick `from`, moved by `shift` boxes, that lie in the ghost
-// layer of brick `to` (its brick widened by one subcell); false if none
-bool halo_overlap(const Brick &from, const Winding &shift, const Brick &to, const int n[3],
-                  int lo[3], int hi[3])
+// calls f(i, j, k) for every subcell of the box lo .. hi, x fastest
+template <typename F> void for_each_cell(const int lo[3], const int hi[3], F &&f)
 {
-  for (int d = 0; d < 3; d++)
-    if ((from.lo[d] > from.hi[d]) || (to.lo[d] > to.hi[d])) return false;
+  for (int k = lo[2]; k <= hi[2]; k++)
+    for (int j = lo[1]; j <= hi[1]; j++)
+      for (int i = lo[0]; i <= hi[0]; i++) f(i, j, k);
+}
+
+// calls f(i, j, k) for the subcells of brick `from`, moved by `shift` boxes,
+// that lie in the ghost layer of brick `to` (its brick widened by one subcell)
+template <typename F>
+void for_each_halo_cell(const Brick &from, const Winding &shift, const Brick &to, const int n[3],
+                        F &&f)
+{
+  int lo[3], hi[3];
   for (int d = 0; d < 3; d++) {
+    if ((from.lo[d] > from.hi[d]) || (to.lo[d] > to.hi[d])) return;
     lo[d] = std::max(from.lo[d] + shift[d] * n[d], to.lo[d] - 1);
     hi[d] = std::min(from.hi[d] + shift[d] * n[d], to.hi[d] + 1);
-    if (lo[d] > hi[d]) return false;
+    if (lo[d] > hi[d]) return;
   }
-  return true;
+  for_each_cell(lo, hi, f);
 }
 
 // one neighbor of the label propagation: my subcells it needs, in message
@@ -151,6 +160,29 @@ struct HaloPeer {
   std::vector<int64_t> recv_ghosts;
   std::vector<Winding> recv_shift;
 };
+
+// one message each way with every peer: `per_cell` items of `type` for each
+// of its send_cells from `out`, for each of its recv_ghosts into `in`, both
+// in peer order
+template <typename T>
+void halo_exchange(MPI_Comm comm, const std::vector<HaloPeer> &peers, int per_cell,
+                   MPI_Datatype type, const std::vector<T> &out, std::vector<T> &in)
+{
+  std::vector<MPI_Request> requests(2 * peers.size());
+  std::size_t at_send = 0, at_recv = 0;
+  for (std::size_t p = 0; p < peers.size(); p++) {
+    const int nrecv = per_cell * static_cast<int>(peers[p].recv_ghosts.size());
+    const int nsend = per_cell * static_cast<int>(peers[p].send_cells.size());
+    MPI_Irecv(in.data() + at_recv, nrecv, type, peers[p].rank, HALO_TAG, comm, &requests[2 * p]);
+    MPI_Isend(out.data() + at_send, nsend, type, peers[p].rank, HALO_TAG, comm,
+              &requests[2 * p + 1]);
+    at_recv += nrecv;
+    at_send += nsend;
+  }
+  // STUBS has no MPI_STATUSES_IGNORE
+  std::vector<MPI_Status> statuses(requests.size());
+  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), statuses.data());
+}
 
 // the voids that span ranks: (label, size, percolates) sent to the rank
 // label % nprocs, which adds them up; returns what this rank received
@@ -323,19 +355,17 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
   // 1. components inside my brick
   const int64_t nlocal = static_cast<int64_t>(filled_.size());
   WindingSets<DenseNodes> cells(cell_nodes_, nlocal);
-  for (int k = lo_[2]; k <= hi_[2]; k++)
-    for (int j = lo_[1]; j <= hi_[1]; j++)
-      for (int i = lo_[0]; i <= hi_[0]; i++) {
-        const int64_t c = local_index(i, j, k);
-        if (filled_[c]) continue;
-        for (const auto &o : offsets) {
-          int ni, nj, nk;
-          const Winding shift = neighbor(i, j, k, o, ni, nj, nk);
-          if (!mine(ni, nj, nk)) continue;
-          const int64_t nc = local_index(ni, nj, nk);
-          if (!filled_[nc]) cells.unite(c, nc, shift);
-        }
-      }
+  for_each_cell(lo_, hi_, [&](int i, int j, int k) {
+    const int64_t c = local_index(i, j, k);
+    if (filled_[c]) return;
+    for (const auto &o : offsets) {
+      int ni, nj, nk;
+      const Winding shift = neighbor(i, j, k, o, ni, nj, nk);
+      if (!mine(ni, nj, nk)) continue;
+      const int64_t nc = local_index(ni, nj, nk);
+      if (!filled_[nc]) cells.unite(c, nc, shift);
+    }
+  });
 
   // label of a component: the smallest global index of its subcells, to
   // begin with its own; root_image: image of the root's copy relative to
@@ -348,21 +378,19 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
   component_size.assign(nlocal, 0);
   label_.assign(nlocal, -1);
   int64_t nvoid_local = 0;
-  for (int k = lo_[2]; k <= hi_[2]; k++)
-    for (int j = lo_[1]; j <= hi_[1]; j++)
-      for (int i = lo_[0]; i <= hi_[0]; i++) {
-        const int64_t c = local_index(i, j, k);
-        if (filled_[c]) continue;
-        nvoid_local++;
-        Winding w;
-        const int64_t r = cells.find(c, w);
-        component_size[r]++;
-        const int64_t g = global_index(i, j, k);
-        if (root_label[r] < 0 || g < root_label[r]) {
-          root_label[r] = g;
-          root_image[r] = Winding{0, 0, 0} - w;
-        }
-      }
+  for_each_cell(lo_, hi_, [&](int i, int j, int k) {
+    const int64_t c = local_index(i, j, k);
+    if (filled_[c]) return;
+    nvoid_local++;
+    Winding w;
+    const int64_t r = cells.find(c, w);
+    component_size[r]++;
+    const int64_t g = global_index(i, j, k);
+    if (root_label[r] < 0 || g < root_label[r]) {
+      root_label[r] = g;
+      root_image[r] = Winding{0, 0, 0} - w;
+    }
+  });
 
   // 2. label propagation across brick faces, with the neighbors only
   traffic_ = {0, 0, 0};
@@ -386,28 +414,21 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
   std::size_t nsend = 0, nrecv = 0;
   for (const Brick &other : neighbors_) {
     HaloPeer peer{other.rank, {}, {}, {}};
-    int lo[3], hi[3];
     for (const Winding &shift : shifts) {
-      if (halo_overlap(me, shift, other, n_, lo, hi))    // mine in its ghost layer
-        for (int k = lo[2]; k <= hi[2]; k++)
-          for (int j = lo[1]; j <= hi[1]; j++)
-            for (int i = lo[0]; i <= hi[0]; i++)
-              peer.send_cells.push_back(
-                  local_index(i - shift[0] * n_[0], j - shift[1] * n_[1], k - shift[2] * n_[2]));
-      if (halo_overlap(other, shift, me, n_, lo, hi))    // its in my ghost layer
-        for (int k = lo[2]; k <= hi[2]; k++)
-          for (int j = lo[1]; j <= hi[1]; j++)
-            for (int i = lo[0]; i <= hi[0]; i++) {
-              peer.recv_ghosts.push_back(ghost_index(i, j, k));
-              peer.recv_shift.push_back(shift);
-            }
+      // mine in its ghost layer, then its in mine
+      for_each_halo_cell(me, shift, other, n_, [&](int i, int j, int k) {
+        peer.send_cells.push_back(
+            local_index(i - shift[0] * n_[0], j - shift[1] * n_[1], k - shift[2] * n_[2]));
+      });
+      for_each_halo_cell(other, shift, me, n_, [&](int i, int j, int k) {
+        peer.recv_ghosts.push_back(ghost_index(i, j, k));
+        peer.recv_shift.push_back(shift);
+      });
     }
     nsend += peer.send_cells.size();
     nrecv += peer.recv_ghosts.size();
     peers.push_back(std::move(peer));
   }
-  std::vector<MPI_Request> requests(2 * peers.size());
-  std::vector<MPI_Status> statuses(requests.size());
 
   // which face subcells are void, a byte each, once: the rounds carry the
   // void ones only (a settled packing has few)
@@ -415,20 +436,11 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
     std::vector<char> mask_out, mask_in(nrecv);
     for (const HaloPeer &peer : peers)
       for (int64_t c : peer.send_cells) mask_out.push_back(!filled_[c]);
-    std::size_t at_send = 0, at_recv = 0;
-    for (std::size_t p = 0; p < peers.size(); p++) {
-      MPI_Irecv(mask_in.data() + at_recv, static_cast<int>(peers[p].recv_ghosts.size()), MPI_CHAR,
-                peers[p].rank, HALO_TAG, comm_, &requests[2 * p]);
-      MPI_Isend(mask_out.data() + at_send, static_cast<int>(peers[p].send_cells.size()), MPI_CHAR,
-                peers[p].rank, HALO_TAG, comm_, &requests[2 * p + 1]);
-      at_recv += peers[p].recv_ghosts.size();
-      at_send += peers[p].send_cells.size();
-    }
-    MPI_Waitall(static_cast<int>(requests.size()), requests.data(), statuses.data());
+    halo_exchange(comm_, peers, 1, MPI_CHAR, mask_out, mask_in);
     traffic_.bytes_sent += mask_out.size();
     traffic_.bytes_received += mask_in.size();
     nsend = nrecv = 0;
-    at_recv = 0;
+    std::size_t at_recv = 0;
     for (HaloPeer &peer : peers) {
       auto filled_cell = [&](int64_t c) {
         return filled_[c] != 0;
@@ -454,24 +466,16 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
   // copy), receive the neighbors' into my ghost layer
   std::vector<int64_t> sendbuf(2 * nsend), recvbuf(2 * nrecv);
   auto exchange = [&]() {
-    std::size_t at_send = 0, at_recv = 0;
-    for (std::size_t p = 0; p < peers.size(); p++) {
-      const HaloPeer &peer = peers[p];
-      MPI_Irecv(recvbuf.data() + at_recv, static_cast<int>(2 * peer.recv_ghosts.size()),
-                GRID_INDEX_TYPE, peer.rank, HALO_TAG, comm_, &requests[2 * p]);
-      at_recv += 2 * peer.recv_ghosts.size();
-      const std::size_t first = at_send;
+    std::size_t at_send = 0;
+    for (const HaloPeer &peer : peers)
       for (int64_t c : peer.send_cells) {
         Winding w;
         const int64_t r = cells.find(c, w);
         sendbuf[at_send++] = root_label[r];
         sendbuf[at_send++] = pack(w + root_image[r]);
       }
-      MPI_Isend(sendbuf.data() + first, static_cast<int>(at_send - first), GRID_INDEX_TYPE,
-                peer.rank, HALO_TAG, comm_, &requests[2 * p + 1]);
-    }
-    MPI_Waitall(static_cast<int>(requests.size()), requests.data(), statuses.data());
-    at_recv = 0;
+    halo_exchange(comm_, peers, 2, GRID_INDEX_TYPE, sendbuf, recvbuf);
+    std::size_t at_recv = 0;
     for (const HaloPeer &peer : peers)
       for (std::size_t m = 0; m < peer.recv_ghosts.size(); m++, at_recv += 2) {
         ghost_label_[peer.recv_ghosts[m]] = recvbuf[at_recv];
@@ -492,25 +496,23 @@ VoidGrid::Summary VoidGrid::label(int connectivity, int64_t threshold)
   std::vector<Link> links;
   std::vector<char> linked(nlocal, 0), percolates(nlocal, 0);
   exchange();
-  for (int k = lo_[2]; k <= hi_[2]; k++)
-    for (int j = lo_[1]; j <= hi_[1]; j++)
-      for (int i = lo_[0]; i <= hi_[0]; i++) {
-        const bool face = (i == lo_[0]) || (i == hi_[0]) || (j == lo_[1]) || (j == hi_[1]) ||
-            (k == lo_[2]) || (k == hi_[2]);
-        const int64_t c = local_index(i, j, k);
-        if (!face || filled_[c]) continue;
-        for (const auto &o : all_offsets) {
-          int ni, nj, nk;
-          neighbor(i, j, k, o, ni, nj, nk);
-          if (mine(ni, nj, nk)) continue;    // joined in step 1
-          const int64_t ghost = ghost_index(i + o[0], j + o[1], k + o[2]);
-          if (ghost_label_[ghost] < 0) continue;
-          Winding w;
-          const int64_t r = cells.find(c, w);
-          links.push_back({r, w, ghost});
-          linked[r] = 1;
-        }
-      }
+  for_each_cell(lo_, hi_, [&](int i, int j, int k) {
+    const bool face = (i == lo_[0]) || (i == hi_[0]) || (j == lo_[1]) || (j == hi_[1]) ||
+        (k == lo_[2]) || (k == hi_[2]);
+    const int64_t c = local_index(i, j, k);
+    if (!face || filled_[c]) return;
+    for (const auto &o : all_offsets) {
+      int ni, nj, nk;
+      neighbor(i, j, k, o, ni, nj, nk);
+      if (mine(ni, nj, nk)) continue;    // joined in step 1
+      const int64_t ghost = ghost_index(i + o[0], j + o[1], k + o[2]);
+      if (ghost_label_[ghost] < 0) continue;
+      Winding w;
+      const int64_t r = cells.find(c, w);
+      links.push_back({r, w, ghost});
+      linked[r] = 1;
+    }
+  });
   // a component takes the smallest label across its links; a link between
   // two copies of one void at different images closes a loop around the box
   for (;;) {
