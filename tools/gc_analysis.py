@@ -97,6 +97,17 @@ def read_table(path):
     return Table(meta, {name: data[:, k] for k, name in enumerate(COLUMNS)}, pathlib.Path(path))
 
 
+def read_taps(path):
+    """(taps, time, phi) of an in.tap table, by tap number; a series continued
+    from a restart file writes the taps after it again: the last row counts."""
+    data = np.loadtxt(path, comments="#", ndmin=2)
+    if data.shape[1] != 3:
+        raise ValueError(f"{path}: {data.shape[1]} columns, an in.tap table has 3 (tap time phi)")
+    last = {int(row[0]): row for row in data}
+    rows = np.array([last[tap] for tap in sorted(last)])
+    return rows[:, 0], rows[:, 1], rows[:, 2]
+
+
 def read_grid(path):
     """Read a 'dump grid' file of one per-subcell value.
 

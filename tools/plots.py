@@ -222,17 +222,11 @@ def plot_sweep(folder, out):
             plot_voids(grid, out / "fig3_voids.png")
 
 
-def read_taps(path):
-    """(taps, phi) of an in.tap table: tap number, time, phi per line."""
-    data = np.loadtxt(path, comments="#", ndmin=2)
-    return data[:, 0], data[:, 2]
-
-
 def plot_taps(paths, out):
     figure, axis = plt.subplots(figsize=(6.4, 4.8))
     lines = []
     for path in paths:
-        taps, phi = read_taps(path)
+        taps, _, phi = gc_analysis.read_taps(path)
         axis.plot(np.maximum(taps, 0.5), phi, "o", ms=4, label=path.stem)
         try:
             fit = gc_analysis.fit_settling(taps, phi)

@@ -101,6 +101,20 @@ class FitTest(unittest.TestCase):
             self.assertGreater((pathlib.Path(folder) / "taps.png").stat().st_size, 5000)
             self.assertIn("phi_inf = 0.6200", (pathlib.Path(folder) / "taps_fit.txt").read_text())
 
+    def test_continued_tapping_series_keeps_the_last_row_of_each_tap(self):
+        with tempfile.TemporaryDirectory() as folder:
+            table = pathlib.Path(folder) / "tap.dat"
+            # taps 0 .. 5, then continued from the restart after tap 3
+            table.write_text("0 0 0.50\n1 10 0.51\n2 20 0.52\n3 30 0.53\n4 40 0.54\n5 50 0.55\n"
+                             "4 40 0.64\n5 50 0.65\n6 60 0.66\n")
+            taps, time, phi = gc_analysis.read_taps(table)
+            np.testing.assert_array_equal(taps, np.arange(7))
+            np.testing.assert_array_equal(time, 10.0 * np.arange(7))
+            np.testing.assert_array_equal(phi[3:], [0.53, 0.64, 0.65, 0.66])
+            table.write_text("0 0.5\n1 0.6\n")
+            with self.assertRaisesRegex(ValueError, "2 columns"):
+                gc_analysis.read_taps(table)
+
     def test_too_few_points_is_an_error(self):
         with self.assertRaisesRegex(ValueError, "at least 4 points"):
             gc_analysis.fit_settling([1e2, 1e3, 1e4], [0.4, 0.39, 0.38])

@@ -180,13 +180,25 @@ add_example_test(settling_restart ${np} ${GC_EXAMPLES}/settling/in.settle
 add_followup_example_test(settling_resume settling_restart ${np} ${GC_EXAMPLES}/settling/in.settle
   "read_restart.*\n(.*\n)*settled: model 4 n 300 tau_ramp 30 phi = 0[.][1-7]" ${GC_SETTLE_SHORT}
   -var nrestart 2000 -var resume 2000)
-# a short pour into a small box, then two taps of the bed it wrote
+# a short pour into a small box, then three taps of the bed it wrote with a
+# restart file after each, then the last two again from the first file
 add_example_test(pouring ${np} ${GC_EXAMPLES}/pouring/in.pour
   "bed: model 4 n 60 phi = 0[.][0-9].*\n(.*\n)*bed voids: f_v = 0[.][0-9]+ N_dv = [0-9]+" -var potentials ${PROJECT_SOURCE_DIR}/potentials -var n 60
   -var side 5 -var tsettle 20 -var nthermo 1000)
+set(GC_TAP_SHORT -var potentials ${PROJECT_SOURCE_DIR}/potentials -var bed pour.data -var ntaps 3
+  -var relax 20 -var nsave 1)
 add_followup_example_test(tapping pouring ${np} ${GC_EXAMPLES}/pouring/in.tap
-  "tapped: model 4 taps 2 Gamma 3.0 phi = 0[.][0-9]" -var potentials ${PROJECT_SOURCE_DIR}/potentials
-  -var bed pour.data -var ntaps 2 -var relax 20)
+  "tapped: model 4 taps 3 Gamma 3.0 phi = 0[.][0-9]" ${GC_TAP_SHORT})
+set(GC_POURED ${CMAKE_CURRENT_BINARY_DIR}/examples/pouring_np${np})
+add_lmp_test(Example:tapping_resume_np${np} ${GC_POURED} ${np} ${GC_EXAMPLES}/pouring/in.tap
+  "read_restart.*\n(.*\n)*tapped: model 4 taps 3 Gamma 3.0 phi = 0[.][0-9]" ${GC_TAP_SHORT}
+  -var resume 1)
+add_test(NAME Example:tapping_resume_rows COMMAND ${GC_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_tap_resume.py ${GC_POURED}/tap.dat)
+set_tests_properties(Example:tapping_np${np} PROPERTIES FIXTURES_SETUP tapped_np${np})
+set_tests_properties(Example:tapping_resume_np${np} PROPERTIES
+  FIXTURES_REQUIRED "pouring_np${np};tapped_np${np}" FIXTURES_SETUP tap_resumed_np${np})
+set_tests_properties(Example:tapping_resume_rows PROPERTIES FIXTURES_REQUIRED tap_resumed_np${np})
 add_example_test(aggregation ${np} ${GC_EXAMPLES}/aggregation/in.aggregation
   "Total wall time" -var n 300 -var steps 2000)
 
