@@ -1,6 +1,7 @@
 /* ----------------------------------------------------------------------
    GRANULAR_COHESIVE: fix wall/rognon, the contact law of pair
-   granular/rognon against flat walls.  Runs on all ranks (ctest: 1, 2, 4).
+   granular/rognon against flat walls and region surfaces.  Runs on all
+   ranks (ctest: 1, 2, 4).
 ------------------------------------------------------------------------- */
 
 #include "lammps_test_util.h"
@@ -11,9 +12,13 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 using GcTest::Lammps;
 using GcTest::max_relative_difference;
@@ -42,19 +47,86 @@ std::string grain_above_floor(double z, const std::string &law, const std::strin
 
 const char COHESIVE[] = "kn 1000 damp 50 cohesion 0.01 0.01";
 
-// the test packing poured onto a floor under gravity
-std::string packing_on_floor(const std::string &law, const std::string &options = "")
+// the test packing poured onto a floor under gravity; WALL: the fix's wall
+// and options after the contact law
+std::string packing_on_floor(const std::string &law, const std::string &wall = "zplane -1 9")
 {
   return GcTest::packing() +
       "change_box all z final -1 9 boundary p p f\n"
+      "region floor plane 0 0 -1 0 0 1\n"
       "pair_style granular/rognon\n"
       "pair_coeff * * kn 1000 damp 50 cohesion 0.01 0.01 tangential 285.7 0.5 0.5\n"
       "fix roll all friction/rolling 285.7 0.5 0.5\n"
       "fix twist all friction/twisting marshall\n"
       "fix w all wall/rognon " +
-      law + " zplane -1 9 " + options + "\n" +
+      law + " " + wall + "\n" +
       "fix g all gravity 1.0 vector 0 0 -1\n"
       "fix 1 all nve/sphere\n";
+}
+
+// one grain of diameter 1 (mass 1) at (x, y, z) in a non-periodic box
+// -4 .. 4, against the surfaces of REGION (a region command)
+std::string grain_in_region(double x, double y, double z, const std::string &region,
+                            const std::string &law)
+{
+  return fmt::format("units lj\n"
+                     "atom_style sphere\n"
+                     "atom_modify map array\n"
+                     "boundary f f f\n"
+                     "comm_modify vel yes\n"
+                     "region box block -4 4 -4 4 -4 4\n"
+                     "create_box 1 box\n"
+                     "create_atoms 1 single {} {} {}\n"
+                     "set type 1 diameter 1.0\n"
+                     "set type 1 density 1.909859317102744\n"
+                     "{}\n"
+                     "fix w all wall/rognon {} region R\n",
+                     x, y, z, region, law);
+}
+
+// grains in a drum: a cylinder along z (periodic) turning at 0.5 rad per
+// time unit, gravity along -y; pair and friction fixes as on the floor
+std::string drum_commands()
+{
+  return "comm_modify vel yes\n"
+         "variable theta equal 0.5*time\n"
+         "region drum cylinder z 0 0 3.2 INF INF side in rotate v_theta 0 0 0 0 0 1\n"
+         "pair_style granular/rognon\n"
+         "pair_coeff * * kn 1000 damp 50 cohesion 0.01 0.01 tangential 285.7 0.5 0.5\n"
+         "fix roll all friction/rolling 285.7 0.5 0.5\n"
+         "fix twist all friction/twisting marshall\n"
+         "fix w all wall/rognon kn 1000 damp 50 cohesion 0.01 0.01 tangential 285.7 0.5 0.5 "
+         "region drum\n"
+         "fix g all gravity 1.0 vector 0 -1 0\n"
+         "fix 1 all nve/sphere\n";
+}
+
+// grains in two layers of a square grid inside the drum, created one by
+// one so that their IDs do not depend on the ranks
+std::string drum()
+{
+  std::string grains;
+  int type = 1;
+  for (double z : {-0.75, 0.75})
+    for (int i = -2; i <= 2; i++)
+      for (int j = -2; j <= 2; j++) {
+        const double x = 1.2 * i + 0.3 * z, y = 1.2 * j;
+        if (std::hypot(x, y) > 2.3) continue;
+        grains += fmt::format("create_atoms {} single {} {} {}\n", type, x, y, z);
+        type = 3 - type;
+      }
+  return "units lj\n"
+         "atom_style sphere\n"
+         "atom_modify map array\n"
+         "boundary f f p\n"
+         "region box block -4 4 -4 4 -1.5 1.5\n"
+         "create_box 2 box\n" +
+      grains +
+      "set type 1 diameter 1.0\n"
+      "set type 2 diameter 1.2\n"
+      "set group all density 1.909859317102744\n"
+      "timestep 0.001\n" +
+      drum_commands();
 }
 
 const char FLOOR_LAW[] = "kn 1000 damp 50 cohesion 0.01 0.01 tangential 285.7 0.5 0.5";
@@ -240,7 +312,7 @@ TEST(WallRestart, ContinuationKeepsTheWallSprings)
 {
   const std::string wiggle = "wiggle 0.02 1.5";
   const auto runs = GcTest::restart_continuation(
-      "wall", packing_on_floor(FLOOR_LAW, wiggle) + "run 2000 post no",
+      "wall", packing_on_floor(FLOOR_LAW, "zplane -1 9 " + wiggle) + "run 2000 post no",
       "comm_modify vel yes\npair_style granular/rognon\n"
       "pair_coeff * * kn 1000 damp 50 cohesion 0.01 0.01 tangential 285.7 0.5 0.5\n"
       "fix roll all friction/rolling 285.7 0.5 0.5\nfix twist all friction/twisting marshall\n"
@@ -270,6 +342,174 @@ TEST(WallRestart, FixModifyWiggleIsRestored)
   EXPECT_LE(max_relative_difference(runs.uninterrupted.x, runs.continued.x), 1e-13);
 }
 
+/* ----------------------------------------------------------------------
+   region surfaces: R_eff with the surface's curvature, the stock wall on
+   a region at F_c = 0, moving regions, restarts
+------------------------------------------------------------------------- */
+
+// a region plane at the floor's place is that floor
+TEST(WallRegion, RegionPlaneIsThePlaneFloor)
+{
+  auto run = [](const std::string &wall) {
+    Lammps lmp;
+    lmp.commands(packing_on_floor(FLOOR_LAW, wall) + "run 2000 post no");
+    return std::make_pair(lmp.gather("x"), lmp->modify->get_fix_by_id("w")->compute_vector(2));
+  };
+  const auto planes = run("zplane -1 9");
+  const auto region = run("region floor");
+  EXPECT_LE(max_relative_difference(planes.first, region.first), 1e-13);
+  EXPECT_NEAR(planes.second, region.second, 1e-12 * std::fabs(planes.second));
+  EXPECT_LT(planes.second, -1.0);    // the packing presses on the floor
+}
+
+// a block region is the three pairs of planes of its faces: grains piled in
+// a corner touch two or three faces at once, each with its own springs
+TEST(WallRegion, BlockRegionIsItsSixPlanes)
+{
+  auto run = [](const std::string &walls) {
+    Lammps lmp;
+    lmp.commands("units lj\natom_style sphere\natom_modify map array\nboundary f f f\n"
+                 "comm_modify vel yes\nregion box block 0 6 0 6 0 6\ncreate_box 2 box\n"
+                 "region inner block 0.8 5.2 0.8 5.2 0.8 5.2\n"
+                 "create_atoms 1 random 30 3319 inner overlap 1.0 maxtry 500\n"
+                 "create_atoms 2 random 15 5821 inner overlap 1.4 maxtry 500\n"
+                 "set type 1 diameter 1.0\nset type 2 diameter 1.4\n"
+                 "set group all density 1.909859317102744\n"
+                 "region cage block 0 6 0 6 0 6 side in\n"
+                 "pair_style granular/rognon\n"
+                 "pair_coeff * * kn 1000 damp 50 cohesion 0.01 0.01 tangential 285.7 0.5 0.5\n"
+                 "fix roll all friction/rolling 285.7 0.5 0.5\n"
+                 "fix twist all friction/twisting marshall\n" +
+                 walls +
+                 "fix g all gravity 1.0 vector -1 -1 -1\nfix 1 all nve/sphere\n"
+                 "timestep 0.001\nrun 3000 post no");
+    return std::make_pair(lmp.gather("x"), lmp.gather("radius", 1));
+  };
+  const std::string law = std::string("fix w all wall/rognon ") + FLOOR_LAW;
+  const auto region = run(law + " region cage\n");
+  const auto planes = run(law + " xplane 0 6\n" + "fix wy all wall/rognon " + FLOOR_LAW +
+                          " yplane 0 6\nfix wz all wall/rognon " + FLOOR_LAW + " zplane 0 6\n");
+  EXPECT_LE(max_relative_difference(region.first, planes.first), 1e-9);
+  int on_two_faces = 0;
+  for (std::size_t i = 0; i < region.second.size(); i++) {
+    const double *x = &region.first[3 * i];
+    const double r = region.second[i];
+    on_two_faces += ((x[0] < r) + (x[1] < r) + (x[2] < r) >= 2);
+  }
+  EXPECT_GE(on_two_faces, 1);
+}
+
+// R_eff = R R_w / (R + R_w): R_w = -R_s inside a sphere, +R_s outside it,
+// -2 R_c inside a cylinder (LAMMPS' curvature of a cylinder surface)
+TEST(WallRegion, CurvedSurfacesUseREffOfTheirCurvature)
+{
+  const double kn = 1000.0, fc = 0.01, range = 0.01, radius = 0.5;
+  struct Case {
+    const char *region;
+    double rwall;
+    // centre at distance dist from the surface, and the unit normal there
+    std::function<std::array<double, 3>(double)> centre;
+    std::array<double, 3> normal;
+  };
+  const std::vector<Case> cases = {
+      {"region R sphere 0 0 0 3 side in",
+       -3.0,
+       [](double dist) {
+         return std::array<double, 3>{0.0, 0.0, -(3.0 - dist)};
+       },
+       {0.0, 0.0, 1.0}},
+      {"region R sphere 0 0 0 3 side out",
+       3.0,
+       [](double dist) {
+         return std::array<double, 3>{0.0, 0.0, 3.0 + dist};
+       },
+       {0.0, 0.0, 1.0}},
+      {"region R cylinder z 0 0 3 INF INF side in",
+       -6.0,
+       [](double dist) {
+         return std::array<double, 3>{-(3.0 - dist), 0.0, 0.0};
+       },
+       {1.0, 0.0, 0.0}},
+  };
+  for (const Case &c : cases) {
+    const double reff = radius * c.rwall / (radius + c.rwall);
+    for (double delta : {-0.005, 0.002, 0.01}) {
+      const auto x = c.centre(radius - delta);
+      Lammps lmp;
+      lmp.commands(grain_in_region(x[0], x[1], x[2], c.region, COHESIVE));
+      lmp.commands("run 0 post no");
+      const double expected = (delta > 0.0) ? kn * std::sqrt(reff * delta) * delta - fc
+                                            : -fc * (1.0 + delta / range);
+      const auto f = lmp.gather("f");
+      for (int d = 0; d < 3; d++)
+        EXPECT_NEAR(f[d], expected * c.normal[d], 1e-13) << c.region << " delta " << delta;
+    }
+  }
+}
+
+// at F_c = 0, grains with sliding friction between them dropped into a
+// frictionless spherical bowl move as with LAMMPS' fix wall/gran/region
+// (hertz, viscoelastic damping).  With sliding against the wall they would
+// not: stock walls take R as the torque arm, pair granular and this fix R -
+// delta/2 (the wall is a grain).
+TEST(WallRegion, BowlAtZeroCohesionIsTheStockRegionWall)
+{
+  auto run = [](const std::string &wall) {
+    Lammps lmp;
+    lmp.commands("units lj\natom_style sphere\natom_modify map array\nboundary f f f\n"
+                 "comm_modify vel yes\nregion box block -4 4 -4 4 -4 4\ncreate_box 1 box\n"
+                 "region inner sphere 0 0 0 2.2\n"
+                 "create_atoms 1 random 25 2213 inner overlap 1.0 maxtry 500\n"
+                 "set type 1 diameter 1.0\nset type 1 density 1.909859317102744\n"
+                 "region bowl sphere 0 0 0 3.5 side in\n"
+                 "pair_style granular/rognon\n"
+                 "pair_coeff * * kn 1000 damp 50 tangential 285.7 0.5 0.5\n"
+                 "fix g all gravity 1.0 vector 0 0 -1\nfix 1 all nve/sphere\n"
+                 "timestep 0.001\n" +
+                 wall + "\nrun 4000 post no");
+    return lmp.gather("x");
+  };
+  const auto ours = run("fix w all wall/rognon kn 1000 damp 50 region bowl");
+  const auto stock = run("fix w all wall/gran/region granular hertz 1000 50 damping "
+                         "viscoelastic tangential linear_nohistory 0 0 region bowl");
+  EXPECT_LE(max_relative_difference(ours, stock), 1e-12);
+  double lowest = 0.0;
+  for (std::size_t i = 2; i < ours.size(); i += 3) lowest = std::min(lowest, ours[i]);
+  EXPECT_LT(lowest, -2.5);    // grains have reached the bowl's bottom at z = -3.5 + 0.5
+}
+
+// the turning drum drags its grains: they go round with it (+z), and a
+// grain is never outside the drum
+TEST(WallRegion, TurningDrumDragsTheGrains)
+{
+  Lammps lmp;
+  lmp.commands(drum() + "run 6000 post no");
+  const auto x = lmp.gather("x");
+  const auto v = lmp.gather("v");
+  double lz = 0.0;
+  for (std::size_t i = 0; i < x.size(); i += 3) {
+    lz += x[i] * v[i + 1] - x[i + 1] * v[i];
+    EXPECT_LT(std::hypot(x[i], x[i + 1]), 3.2);
+  }
+  EXPECT_GT(lz, 0.05);
+}
+
+TEST(WallRegion, AllRanksAgreeWithOneRank)
+{
+  const auto runs = GcTest::on_one_and_all_ranks(drum() + "run 3000 post no");
+  EXPECT_LE(max_relative_difference(runs.one.x, runs.all.x), 1e-10);
+  EXPECT_LE(max_relative_difference(runs.one.torque, runs.all.torque), 1e-6);
+}
+
+// records of the surfaces and the region's motion are in the restart file
+TEST(WallRegion, ContinuationKeepsTheSpringsAndTheDrumsMotion)
+{
+  const auto runs = GcTest::restart_continuation("wall_region", drum() + "run 3000 post no",
+                                                 drum_commands(), "run 1500 post no");
+  EXPECT_LE(max_relative_difference(runs.uninterrupted.x, runs.continued.x), 1e-13);
+  EXPECT_LE(max_relative_difference(runs.uninterrupted.torque, runs.continued.torque), 1e-10);
+}
+
 /* ---------------------------------------------------------------------- */
 
 TEST(WallBadInput, ErrorsNameTheOffendingWord)
@@ -287,6 +527,16 @@ TEST(WallBadInput, ErrorsNameTheOffendingWord)
       {"fix w all wall/rognon kn 1000 damp 5 zplane 0 NULL wiggle 0.1 0", "period"},
       {"fix w all wall/rognon kn 1000 damp 5 zplane 0 NULL\nfix_modify w wiggle 0.1", "wiggle"},
       {"fix w all wall/rognon kn 1000 damp 5 zplane 0 NULL bogus 1", "bogus"},
+      {"fix w all wall/rognon kn 1000 damp 5 region", "region"},
+      {"fix w all wall/rognon kn 1000 damp 5 region nowhere", "region nowhere does not exist"},
+      {"region R sphere 2 2 2 1.5\nfix w all wall/rognon kn 1000 damp 5 region R wiggle 0.1 1",
+       "region R moves with its own move"},
+      {"region R sphere 2 2 2 1.5\nfix w all wall/rognon kn 1000 damp 5 region R\n"
+       "fix_modify w wiggle 0.1 1",
+       "region R moves with its own move"},
+      {"region R sphere 2 2 2 1.5\nfix w all wall/rognon kn 1000 damp 5 region R\n"
+       "region R delete\nrun 0 post no",
+       "region R does not exist"},
       {"fix w all wall/rognon kn 1000 damp 5 twisting marshall zplane 0 NULL",
        "give tangential as well"},
       {"fix t all friction/twisting marshall\nfix w all wall/rognon kn 1000 damp 5 zplane 0 "

@@ -1,10 +1,12 @@
 /* ----------------------------------------------------------------------
    GRANULAR_COHESIVE package for LAMMPS
 
-   fix wall/rognon: flat walls whose contact with a grain is the contact law
-   of pair granular/rognon (contact_law.h) with the wall as a grain of
-   infinite radius and mass: R_eff = R_i, m_eff = m_i, no spin.  The planes
-   may oscillate along their normal (tapping).
+   fix wall/rognon: walls whose contact with a grain is the contact law of
+   pair granular/rognon (contact_law.h) with the wall as a grain of infinite
+   mass: m_eff = m_i, and R_eff = R_i against a flat wall, R_i R_w / (R_i +
+   R_w) against a region surface of curvature radius R_w (negative where it
+   is concave).  The planes may oscillate along their normal (tapping);
+   region surfaces move as their region does.
 ------------------------------------------------------------------------- */
 
 #include "fix_wall_rognon.h"
@@ -21,6 +23,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "pair_granular_rognon.h"
+#include "region.h"
 #include "update.h"
 
 #include <cmath>
@@ -36,13 +39,14 @@ static constexpr double INF = std::numeric_limits<double>::infinity();
 
 /* ----------------------------------------------------------------------
    fix ID group wall/rognon kn K damp ETA [cohesion ...] [tangential ...]
-       [rolling ...] [twisting ...] xplane|yplane|zplane LO HI
+       [rolling ...] [twisting ...] xplane|yplane|zplane LO HI | region ID
        [fncrit net|shifted] [wiggle A PERIOD]
 ------------------------------------------------------------------------- */
 
 FixWallRognon::FixWallRognon(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), axis(0), lo(-INF), hi(INF), shifted(-1), wiggle(0), amplitude(0.0),
-    period(0.0), wiggle_origin(0.0), history(nullptr), force_flag(0)
+    Fix(lmp, narg, arg), axis(0), lo(-INF), hi(INF), region(nullptr), nslots(1),
+    width(HISTORY_SIZE), restart_mismatch(0), shifted(-1), wiggle(0), amplitude(0.0), period(0.0),
+    wiggle_origin(0.0), history(nullptr), force_flag(0)
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
     error->all(FLERR, "Fix wall/rognon requires atom_style sphere");
@@ -51,31 +55,11 @@ FixWallRognon::FixWallRognon(LAMMPS *lmp, int narg, char **arg) :
   if (iarg >= narg)
     error->all(FLERR,
                "Fix wall/rognon requires a wall after the contact law: xplane, yplane or "
-               "zplane LO HI");
-  if (strcmp(arg[iarg], "xplane") == 0)
-    axis = 0;
-  else if (strcmp(arg[iarg], "yplane") == 0)
-    axis = 1;
-  else if (strcmp(arg[iarg], "zplane") == 0)
-    axis = 2;
+               "zplane LO HI, or region ID");
+  if (strcmp(arg[iarg], "region") == 0)
+    iarg = parse_region(narg, arg, iarg);
   else
-    error->all(FLERR, "Unknown fix wall/rognon keyword or wall style {}", arg[iarg]);
-  if (iarg + 2 >= narg)
-    utils::missing_cmd_args(FLERR, "fix wall/rognon " + std::string(arg[iarg]), error);
-  auto plane = [&](const char *word, double none) {
-    return (strcmp(word, "NULL") == 0) ? none : utils::numeric(FLERR, word, false, lmp);
-  };
-  lo = plane(arg[iarg + 1], -INF);
-  hi = plane(arg[iarg + 2], INF);
-  if (std::isinf(lo) && std::isinf(hi))
-    error->all(FLERR, "Fix wall/rognon {} needs at least one plane, got NULL NULL", arg[iarg]);
-  if (!(lo < hi))
-    error->all(FLERR, "Fix wall/rognon {} needs LO < HI, got {} {}", arg[iarg], arg[iarg + 1],
-               arg[iarg + 2]);
-  if (domain->periodicity[axis])
-    error->all(FLERR, "Fix wall/rognon {} needs a non-periodic {} dimension", arg[iarg],
-               "xyz"[axis]);
-  iarg += 3;
+    iarg = parse_planes(narg, arg, iarg);
 
   while (iarg < narg) {
     if (strcmp(arg[iarg], "fncrit") == 0) {
@@ -111,6 +95,51 @@ FixWallRognon::FixWallRognon(LAMMPS *lmp, int narg, char **arg) :
   for (int i = 0; i < atom->nlocal; i++) FixWallRognon::set_arrays(i);
 }
 
+/* ----------------------------------------------------------------------
+   xplane|yplane|zplane LO HI, and region ID: return the next argument
+------------------------------------------------------------------------- */
+
+int FixWallRognon::parse_planes(int narg, char **arg, int iarg)
+{
+  if (strcmp(arg[iarg], "xplane") == 0)
+    axis = 0;
+  else if (strcmp(arg[iarg], "yplane") == 0)
+    axis = 1;
+  else if (strcmp(arg[iarg], "zplane") == 0)
+    axis = 2;
+  else
+    error->all(FLERR, "Unknown fix wall/rognon keyword or wall style {}", arg[iarg]);
+  if (iarg + 2 >= narg)
+    utils::missing_cmd_args(FLERR, "fix wall/rognon " + std::string(arg[iarg]), error);
+  auto plane = [&](const char *word, double none) {
+    return (strcmp(word, "NULL") == 0) ? none : utils::numeric(FLERR, word, false, lmp);
+  };
+  lo = plane(arg[iarg + 1], -INF);
+  hi = plane(arg[iarg + 2], INF);
+  if (std::isinf(lo) && std::isinf(hi))
+    error->all(FLERR, "Fix wall/rognon {} needs at least one plane, got NULL NULL", arg[iarg]);
+  if (!(lo < hi))
+    error->all(FLERR, "Fix wall/rognon {} needs LO < HI, got {} {}", arg[iarg], arg[iarg + 1],
+               arg[iarg + 2]);
+  if (domain->periodicity[axis])
+    error->all(FLERR, "Fix wall/rognon {} needs a non-periodic {} dimension", arg[iarg],
+               "xyz"[axis]);
+  return iarg + 3;
+}
+
+int FixWallRognon::parse_region(int narg, char **arg, int iarg)
+{
+  if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix wall/rognon region", error);
+  region_id = arg[iarg + 1];
+  region = domain->get_region_by_id(region_id);
+  if (!region) error->all(FLERR, "Fix wall/rognon region {} does not exist", region_id);
+  // a record for every surface a grain can be near at once
+  nslots = region->cmax;
+  width = nslots * SLOT_SIZE;
+  slot_of.resize(nslots);
+  return iarg + 2;
+}
+
 FixWallRognon::~FixWallRognon()
 {
   atom->delete_callback(id, Atom::GROW);
@@ -131,6 +160,24 @@ void FixWallRognon::init()
     error->all(FLERR, "Fix wall/rognon requires atom_style sphere");
   dt = update->dt;
   apply_friction_fixes();
+
+  if (region) {
+    region = domain->get_region_by_id(region_id);
+    if (!region) error->all(FLERR, "Fix wall/rognon region {} does not exist", region_id);
+    if (region->cmax != nslots)
+      error->all(FLERR,
+                 "Fix wall/rognon region {} was redefined with {} surfaces instead of {}: "
+                 "define the fix anew",
+                 region_id, region->cmax, nslots);
+  }
+  int mismatch = 0;
+  MPI_Allreduce(&restart_mismatch, &mismatch, 1, MPI_INT, MPI_MAX, world);
+  if (mismatch && (comm->me == 0))
+    error->warning(FLERR,
+                   "Fix wall/rognon {}: the restart file holds contact records of another "
+                   "wall style; its grains start without wall springs",
+                   id);
+  restart_mismatch = 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -180,78 +227,178 @@ double FixWallRognon::current_time() const
   return update->atime + (update->ntimestep - update->atimestep) * update->dt;
 }
 
-/* ----------------------------------------------------------------------
-   each grain of the group against the nearer of the two planes
-------------------------------------------------------------------------- */
+/* ---------------------------------------------------------------------- */
 
 void FixWallRognon::post_force(int /*vflag*/)
 {
   const bool history_update = (update->setupflag == 0);
+  force_flag = 0;
+  wall_force[0] = wall_force[1] = wall_force[2] = 0.0;
+  if (region)
+    region_forces(history_update);
+  else
+    plane_forces(history_update);
+}
 
+/* ----------------------------------------------------------------------
+   each grain of the group against the nearer of the two planes
+------------------------------------------------------------------------- */
+
+void FixWallRognon::plane_forces(bool history_update)
+{
   // the planes move by A (1 - cos(2 pi t / period)): at rest at the start
-  double wlo = lo, whi = hi, vwall = 0.0;
+  double wlo = lo, whi = hi, vwall[3] = {0.0, 0.0, 0.0};
   if (wiggle) {
     const double omega_w = MY_2PI / period;
     const double phase = omega_w * (current_time() - wiggle_origin);
     const double shift = amplitude * (1.0 - cos(phase));
     wlo += shift;
     whi += shift;
-    vwall = amplitude * omega_w * sin(phase);
+    vwall[axis] = amplitude * omega_w * sin(phase);
   }
 
   double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
-  double **omega = atom->omega;
-  double **torque = atom->torque;
   const double *radius = atom->radius;
-  const double *rmass = atom->rmass;
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const double no_spin[3] = {0.0, 0.0, 0.0};
-  const HistoryLayout layout{3, 6};
-
-  force_flag = 0;
-  wall_force[0] = wall_force[1] = wall_force[2] = 0.0;
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double below = x[i][axis] - wlo, above = whi - x[i][axis];
     const double dist = (below < above) ? below : above;
-    const double side = (below < above) ? 1.0 : -1.0;    // the normal points into the box
-    const double radi = radius[i];
-    double *record = history[i];
-
-    if (dist >= radi) {
-      for (int k = 0; k < HISTORY_SIZE; k++) record[k] = 0.0;
-      if (param.attracts_across_gap() && (dist < radi + param.range)) {
-        const double fn = side * rognon_gap_force(param.fc, param.range, radi - dist);
-        f[i][axis] += fn;
-        wall_force[axis] -= fn;
-      }
-      continue;
-    }
-    if (dist <= 0.0)
+    double n[3] = {0.0, 0.0, 0.0};
+    n[axis] = (below < above) ? 1.0 : -1.0;    // the normal points into the box
+    if ((dist <= 0.0) && (dist < radius[i]))
       error->one(FLERR, "Fix wall/rognon: atom {} has its centre at or beyond the wall at {}",
-                 atom->tag[i], (side > 0.0) ? wlo : whi);
+                 atom->tag[i], (n[axis] > 0.0) ? wlo : whi);
+    wall_contact(i, n, dist, 0.0, vwall, no_spin, history[i], history_update);
+  }
+}
 
-    Contact c;
-    c.n[0] = c.n[1] = c.n[2] = 0.0;
-    c.n[axis] = side;
-    c.delta = radi - dist;
-    c.reff = radi;
-    c.meff = rmass[i];
-    for (int d = 0; d < 3; d++) c.vr[d] = v[i][d];
-    c.vr[axis] -= vwall;
-    normal_force<1>(param, c);
-    ContactForces out;
-    contact_forces<1, 1, 1>(param, c, radi, 0.0, omega[i], no_spin, record, layout, dt,
-                            history_update, out);
-    for (int d = 0; d < 3; d++) {
-      f[i][d] += out.force[d];
-      torque[i][d] += out.torque_i[d];
-      wall_force[d] -= out.force[d];
+/* ----------------------------------------------------------------------
+   each grain of the group inside the region against the region's surfaces
+   within its reach (LAMMPS' Region::surface); grains outside the region
+   feel nothing, as with fix wall/gran/region
+------------------------------------------------------------------------- */
+
+void FixWallRognon::region_forces(bool history_update)
+{
+  const bool moving = region->dynamic_check();
+  if (moving) {
+    region->prematch();
+    region->set_velocity();
+  }
+  const double no_spin[3] = {0.0, 0.0, 0.0};
+  const double *wall_spin = (moving && region->rotateflag) ? region->omega : no_spin;
+  const double reach = param.attracts_across_gap() ? param.range : 0.0;
+
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    double *records = history[i];
+    // at most region->cmax = nslots contacts
+    const int ncontact = region->match(x[i][0], x[i][1], x[i][2])
+        ? region->surface(x[i][0], x[i][1], x[i][2], radius[i] + reach)
+        : 0;
+    assign_slots(records, ncontact);
+    for (int m = 0; m < ncontact; m++) {
+      const Region::Contact &contact = region->contact[m];
+      const double n[3] = {contact.delx / contact.r, contact.dely / contact.r,
+                           contact.delz / contact.r};
+      double vwall[3] = {0.0, 0.0, 0.0};
+      if (moving) region->velocity_contact(vwall, x[i], m);
+      wall_contact(i, n, contact.r, contact.radius, vwall, wall_spin,
+                   records + slot_of[m] * SLOT_SIZE + 1, history_update);
     }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the records of grain records[] for the region contacts: a surface keeps
+   its record while the grain is within reach of it; a surface come into
+   reach takes a free record (slot_of[m]: the record of contact m)
+------------------------------------------------------------------------- */
+
+void FixWallRognon::assign_slots(double *records, int ncontact)
+{
+  auto wall_of = [&](int m) {
+    return static_cast<double>(region->contact[m].iwall + 1);
+  };
+  for (int s = 0; s < nslots; s++) {
+    double *slot = records + s * SLOT_SIZE;
+    if (slot[0] == 0.0) continue;
+    bool in_reach = false;
+    for (int m = 0; m < ncontact; m++) in_reach = in_reach || (slot[0] == wall_of(m));
+    if (!in_reach)
+      for (int k = 0; k < SLOT_SIZE; k++) slot[k] = 0.0;
+  }
+  for (int m = 0; m < ncontact; m++) {
+    int found = -1, free = -1;
+    for (int s = 0; s < nslots; s++) {
+      const double wall = records[s * SLOT_SIZE];
+      if (wall == wall_of(m)) found = s;
+      if ((wall == 0.0) && (free < 0)) free = s;
+    }
+    if (found < 0) {
+      found = free;    // there is one: ncontact <= nslots
+      records[found * SLOT_SIZE] = wall_of(m);
+    }
+    slot_of[m] = found;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   one grain-wall contact: unit normal n from the wall to the grain's centre
+   at distance dist, wall curvature radius rwall (0: flat), wall velocity and
+   spin at the contact; record: the contact's springs
+------------------------------------------------------------------------- */
+
+void FixWallRognon::wall_contact(int i, const double *n, double dist, double rwall,
+                                 const double *vwall, const double *wwall, double *record,
+                                 bool history_update)
+{
+  double **f = atom->f;
+  const double radi = atom->radius[i];
+
+  if (dist >= radi) {
+    for (int k = 0; k < HISTORY_SIZE; k++) record[k] = 0.0;
+    if (param.attracts_across_gap() && (dist < radi + param.range)) {
+      const double fn = rognon_gap_force(param.fc, param.range, radi - dist);
+      for (int d = 0; d < 3; d++) {
+        f[i][d] += fn * n[d];
+        wall_force[d] -= fn * n[d];
+      }
+    }
+    return;
+  }
+
+  Contact c;
+  for (int d = 0; d < 3; d++) {
+    c.n[d] = n[d];
+    c.vr[d] = atom->v[i][d] - vwall[d];
+  }
+  c.delta = radi - dist;
+  c.reff = (rwall == 0.0) ? radi : radi * rwall / (radi + rwall);
+  if (!(c.reff > 0.0) || std::isinf(c.reff))
+    error->one(FLERR,
+               "Fix wall/rognon: atom {} of radius {} is in a concave surface of curvature "
+               "radius {} of region {}, which it does not fit",
+               atom->tag[i], radi, -rwall, region_id);
+  c.meff = atom->rmass[i];
+  normal_force<1>(param, c);
+  ContactForces out;
+  const HistoryLayout layout{3, 6};
+  contact_forces<1, 1, 1>(param, c, radi, 0.0, atom->omega[i], wwall, record, layout, dt,
+                          history_update, out);
+  for (int d = 0; d < 3; d++) {
+    f[i][d] += out.force[d];
+    atom->torque[i][d] += out.torque_i[d];
+    wall_force[d] -= out.force[d];
   }
 }
 
@@ -270,7 +417,7 @@ double FixWallRognon::compute_vector(int n)
 
 double FixWallRognon::memory_usage()
 {
-  return (double) atom->nmax * HISTORY_SIZE * sizeof(double);
+  return (double) atom->nmax * width * sizeof(double);
 }
 
 /* ----------------------------------------------------------------------
@@ -282,6 +429,11 @@ double FixWallRognon::memory_usage()
 int FixWallRognon::set_wiggle(int narg, char **arg)
 {
   if (narg < 3) utils::missing_cmd_args(FLERR, "fix wall/rognon wiggle", error);
+  if (region)
+    error->all(FLERR,
+               "Fix wall/rognon wiggle moves planes; region {} moves with its own move or "
+               "rotate keyword",
+               region_id);
   const double a = utils::numeric(FLERR, arg[1], false, lmp);
   const double p = utils::numeric(FLERR, arg[2], false, lmp);
   if (!std::isfinite(a))
@@ -308,29 +460,43 @@ int FixWallRognon::modify_param(int narg, char **arg)
 
 /* ----------------------------------------------------------------------
    global restart: the wiggle (a negative count, then time origin,
-   amplitude, period); files before fix_modify wiggle hold the origin only
+   amplitude, period) and, after -4, the region's motion (its previous
+   displacement: the wall velocity of the first step); files before
+   fix_modify wiggle hold the origin only
 ------------------------------------------------------------------------- */
 
 void FixWallRognon::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    const double values[4] = {-3.0, wiggle_origin, amplitude, period};
-    const int size = sizeof(values);
+    const double values[4] = {region ? -4.0 : -3.0, wiggle_origin, amplitude, period};
+    int size = sizeof(values);
+    if (region) region->length_restart_string(size);
     fwrite(&size, sizeof(int), 1, fp);
     fwrite(values, sizeof(double), 4, fp);
+    if (region) region->write_restart(fp);
   }
 }
 
 void FixWallRognon::restart(char *buf)
 {
   const auto *values = reinterpret_cast<double *>(buf);
-  if (values[0] == -3.0) {
+  if ((values[0] == -3.0) || (values[0] == -4.0)) {
     wiggle_origin = values[1];
     amplitude = values[2];
     period = values[3];
     wiggle = (amplitude != 0.0) ? 1 : 0;
   } else
     wiggle_origin = values[0];
+  if (!region) return;
+  int at = 4 * sizeof(double);
+  if ((values[0] != -4.0) || !region->restart(buf, at)) {
+    if (comm->me == 0)
+      error->warning(FLERR,
+                     "Fix wall/rognon {}: region {} is not the one of the restart file; its "
+                     "motion starts anew",
+                     id, region_id);
+    region->reset_vel();
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -339,37 +505,37 @@ void FixWallRognon::restart(char *buf)
 
 void FixWallRognon::grow_arrays(int nmax)
 {
-  memory->grow(history, nmax, HISTORY_SIZE, "wall/rognon:history");
+  memory->grow(history, nmax, width, "wall/rognon:history");
 }
 
 void FixWallRognon::copy_arrays(int i, int j, int /*delflag*/)
 {
-  for (int k = 0; k < HISTORY_SIZE; k++) history[j][k] = history[i][k];
+  for (int k = 0; k < width; k++) history[j][k] = history[i][k];
 }
 
 void FixWallRognon::set_arrays(int i)
 {
-  for (int k = 0; k < HISTORY_SIZE; k++) history[i][k] = 0.0;
+  for (int k = 0; k < width; k++) history[i][k] = 0.0;
 }
 
 int FixWallRognon::pack_exchange(int i, double *buf)
 {
-  for (int k = 0; k < HISTORY_SIZE; k++) buf[k] = history[i][k];
-  return HISTORY_SIZE;
+  for (int k = 0; k < width; k++) buf[k] = history[i][k];
+  return width;
 }
 
 int FixWallRognon::unpack_exchange(int nlocal, double *buf)
 {
-  for (int k = 0; k < HISTORY_SIZE; k++) history[nlocal][k] = buf[k];
-  return HISTORY_SIZE;
+  for (int k = 0; k < width; k++) history[nlocal][k] = buf[k];
+  return width;
 }
 
 int FixWallRognon::pack_restart(int i, double *buf)
 {
   // the first value is the length of this fix's block, as every fix writes it
-  buf[0] = HISTORY_SIZE + 1;
-  for (int k = 0; k < HISTORY_SIZE; k++) buf[k + 1] = history[i][k];
-  return HISTORY_SIZE + 1;
+  buf[0] = width + 1;
+  for (int k = 0; k < width; k++) buf[k + 1] = history[i][k];
+  return width + 1;
 }
 
 void FixWallRognon::unpack_restart(int nlocal, int nth)
@@ -377,16 +543,22 @@ void FixWallRognon::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
+  // records of another wall style (planes against a region): start anew
+  if (static_cast<int>(extra[nlocal][m]) != width + 1) {
+    set_arrays(nlocal);
+    restart_mismatch = 1;
+    return;
+  }
   m++;
-  for (int k = 0; k < HISTORY_SIZE; k++) history[nlocal][k] = extra[nlocal][m++];
+  for (int k = 0; k < width; k++) history[nlocal][k] = extra[nlocal][m++];
 }
 
 int FixWallRognon::size_restart(int /*nlocal*/)
 {
-  return HISTORY_SIZE + 1;
+  return width + 1;
 }
 
 int FixWallRognon::maxsize_restart()
 {
-  return HISTORY_SIZE + 1;
+  return width + 1;
 }

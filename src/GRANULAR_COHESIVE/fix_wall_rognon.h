@@ -14,6 +14,9 @@ FixStyle(wall/rognon,FixWallRognon);
 #include "contact_law.h"
 #include "fix.h"
 
+#include <string>
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class FixWallRognon : public Fix {
@@ -42,16 +45,26 @@ class FixWallRognon : public Fix {
   int maxsize_restart() override;
 
  protected:
-  // every wall contact keeps one record: sliding (3), rolling (3), twisting (1)
+  // every wall contact keeps one record: sliding (3), rolling (3), twisting (1);
+  // against a region each record follows the region's wall id + 1 (0: free)
   static constexpr int HISTORY_SIZE = 7;
+  static constexpr int SLOT_SIZE = HISTORY_SIZE + 1;
 
   GranularCohesive::ContactParam param;    // with the friction fixes' terms after init()
   GranularCohesive::ContactParam own;      // as given in the fix command
   int axis;                                // 0, 1, 2: the planes are normal to x, y, z
   double lo, hi;                           // plane positions; -/+infinity: no plane
+  class Region *region;                    // the region's surfaces, or nullptr: the planes
+  std::string region_id;
+  int nslots;                  // contact records per grain: 1, or the region's max contacts
+  int width;                   // doubles per grain in history
+  std::vector<int> slot_of;    // region contact -> its record
+  int restart_mismatch;        // 1: per-atom records of another wall style were read
   int shifted;    // fncrit: 1 shifted, 0 net, -1 (default) that of pair granular/rognon
   int wiggle;     // 1: planes oscillate along their normal
   double amplitude, period, wiggle_origin;
+  int parse_planes(int, char **, int);
+  int parse_region(int, char **, int);
   int set_wiggle(int, char **);
   double dt;
   double **history;    // per-atom contact record
@@ -60,6 +73,11 @@ class FixWallRognon : public Fix {
 
   double current_time() const;
   void apply_friction_fixes();
+  void plane_forces(bool);
+  void region_forces(bool);
+  void assign_slots(double *, int);
+  void wall_contact(int, const double *, double, double, const double *, const double *, double *,
+                    bool);
 };
 
 }    // namespace LAMMPS_NS
