@@ -10,6 +10,10 @@
       phi_inf + A / (1 + B ln(1 + tau / tau_slow)), phi_inf = 0.135 and free;
       fig2_voids_phi.png: f_v and N_dv against phi during settling;
       fig3_voids.png: the structural voids of the slowest model-4 run.
+  tools/plots.py settled results.tsv [more.tsv ...] [--out DIR]
+      fig1c_phi_settled.png and fit.txt from the tables of tools/sweep.py
+      (their rows, without the run folders): seed means and standard
+      errors, the fit weighted by them.
   tools/plots.py taps tap.dat [tap2.dat ...] [--out DIR]
       taps.png and taps_fit.txt: phi against the number of taps (the tables
       of examples/pouring/in.tap) with Knight's law phi_f - D / (1 + B ln(1 +
@@ -28,6 +32,7 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import gc_analysis  # noqa: E402
+import sweep  # noqa: E402
 
 MODEL_COLOURS = {1: "tab:blue", 2: "tab:green", 3: "tab:orange", 4: "tab:red"}
 
@@ -222,6 +227,14 @@ def plot_sweep(folder, out):
             plot_voids(grid, out / "fig3_voids.png")
 
 
+def plot_settled_tables(paths, out):
+    rows = [row for path in paths for row in sweep.read_results(path)]
+    if not rows:
+        raise SystemExit(f"plots: no rows in {', '.join(map(str, paths))}")
+    for line in plot_settled(rows, out / "fig1c_phi_settled.png", out / "fit.txt"):
+        print(line)
+
+
 def plot_taps(paths, out):
     figure, axis = plt.subplots(figsize=(6.4, 4.8))
     lines = []
@@ -262,6 +275,9 @@ def main(argv=None):
                                "model<M>_tau<T>_seed<S>/settle.dat")
     many.add_argument("folder", type=pathlib.Path)
     many.add_argument("--out", type=pathlib.Path)
+    settled = commands.add_parser("settled", help="Fig. 1c and the fit from results.tsv tables")
+    settled.add_argument("tables", type=pathlib.Path, nargs="+")
+    settled.add_argument("--out", type=pathlib.Path, default=pathlib.Path("."))
     tapping = commands.add_parser("taps", help="phi against taps (examples/pouring/in.tap)")
     tapping.add_argument("tables", type=pathlib.Path, nargs="+")
     tapping.add_argument("--out", type=pathlib.Path, default=pathlib.Path("."))
@@ -273,6 +289,10 @@ def main(argv=None):
         if args.grid:
             plot_voids(args.grid, args.out / "voids.png", args.threshold)
             written.append("voids.png")
+    elif args.command == "settled":
+        args.out.mkdir(parents=True, exist_ok=True)
+        plot_settled_tables(args.tables, args.out)
+        written = ["fig1c_phi_settled.png", "fit.txt"]
     elif args.command == "taps":
         args.out.mkdir(parents=True, exist_ok=True)
         plot_taps(args.tables, args.out)

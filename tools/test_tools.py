@@ -360,6 +360,13 @@ class SweepAndPlotsTest(unittest.TestCase):
         self.assertIn("fit, phi_inf free", report)
         self.assertIn("model 1: tau 100: 0.6050", report)
 
+        # the same Fig. 1c from the sweep's table alone
+        table_out = self.path / "from_table"
+        self.assertEqual(plots.main(["settled", str(self.path / "sweep" / "results.tsv"),
+                                     "--out", str(table_out)]), 0)
+        self.assertGreater((table_out / "fig1c_phi_settled.png").stat().st_size, 5000)
+        self.assertEqual((table_out / "fit.txt").read_text(), report)
+
     def calls(self):
         return [c for c in (self.path / "calls").read_text().split("\n") if c]
 
