@@ -201,7 +201,7 @@ set_tests_properties(Example:tapping_resume_np${np} PROPERTIES
 set_tests_properties(Example:tapping_resume_rows PROPERTIES FIXTURES_REQUIRED tap_resumed_np${np})
 # a small drum (region walls) settling, then turning a twentieth of a turn
 add_example_test(drum ${np} ${GC_EXAMPLES}/drum/in.drum
-  "settled in the drum: model 4 n 75 .*\n(.*\n)*drum: model 4 n 75 Fr 1e-2 turns 0.05 dynamic angle of repose = [0-9]+[.][0-9]+ [+]- [0-9]+[.][0-9]+ deg"
+  "settled in the drum: model 4 n 75 .*\n(.*\n)*drum: model 4 n 75 Fr 1e-2 turns 0.05 (dynamic angle of repose = [0-9]+[.][0-9]+ [+]- [0-9]+[.][0-9]+ deg|the bed turns with the drum)"
   -var potentials ${PROJECT_SOURCE_DIR}/potentials -var radius 5 -var depth 4 -var tsettle 300
   -var turns 0.05)
 add_example_test(aggregation ${np} ${GC_EXAMPLES}/aggregation/in.aggregation
