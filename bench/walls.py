@@ -52,13 +52,7 @@ set type 1 diameter 1.0
 set type 1 density 1.909859317102744
 velocity all create 1e-4 8837 loop geom
 set group all omega 0.01 -0.02 0.015
-region slab block INF INF INF INF 0 1.2 side in
-pair_style zero 1.0
-pair_coeff * *
-neighbor 0.2 bin
 timestep 0.0005
-fix 1 all nve/sphere
-thermo_style custom step
 write_restart start.restart
 """
 

@@ -235,15 +235,9 @@ void ComputeVoidsSubcell::compute_vector()
     // only the subcells whose centre lies in the region
     auto *region = domain->get_region_by_id(idregion);
     region->prematch();
-    double h[3];
-    for (int d = 0; d < 3; d++) h[d] = domain->prd[d] / n[d];
-    for (int k = mine.lo[2]; k <= mine.hi[2]; k++)
-      for (int j = mine.lo[1]; j <= mine.hi[1]; j++)
-        for (int i = mine.lo[0]; i <= mine.hi[0]; i++)
-          if (!region->match(domain->boxlo[0] + (i + 0.5) * h[0],
-                             domain->boxlo[1] + (j + 0.5) * h[1],
-                             domain->boxlo[2] + (k + 0.5) * h[2]))
-            grid.exclude(i, j, k);
+    grid.exclude_outside([region](const double *centre) {
+      return region->match(centre[0], centre[1], centre[2]) != 0;
+    });
   }
   const int nlocal = atom->nlocal, nall = atom->nlocal + atom->nghost;
   for (int i = 0; i < nall; i++)

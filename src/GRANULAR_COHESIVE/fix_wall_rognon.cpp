@@ -269,6 +269,7 @@ void FixWallRognon::plane_forces(bool history_update)
     const double dist = (below < above) ? below : above;
     double n[3] = {0.0, 0.0, 0.0};
     n[axis] = (below < above) ? 1.0 : -1.0;    // the normal points into the box
+    // a centre at or behind the plane (a point grain, R = 0, may sit on it)
     if ((dist <= 0.0) && (dist < radius[i]))
       error->one(FLERR, "Fix wall/rognon: atom {} has its centre at or beyond the wall at {}",
                  atom->tag[i], (n[axis] > 0.0) ? wlo : whi);

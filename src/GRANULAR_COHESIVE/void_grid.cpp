@@ -240,6 +240,19 @@ void VoidGrid::reset(const int n[3], const bool periodic[3], const Brick &mine,
 
 /* ---------------------------------------------------------------------- */
 
+void VoidGrid::exclude_outside(const std::function<bool(const double *)> &inside)
+{
+  for_each_cell(lo_, hi_, [&](int i, int j, int k) {
+    const double centre[3] = {boxlo_[0] + (i + 0.5) * h_[0], boxlo_[1] + (j + 0.5) * h_[1],
+                              boxlo_[2] + (k + 0.5) * h_[2]};
+    if (inside(centre)) return;
+    filled_[local_index(i, j, k)] = EXCLUDED;
+    nexcluded_++;
+  });
+}
+
+/* ---------------------------------------------------------------------- */
+
 void VoidGrid::mark_sphere(const double *x, double r)
 {
   // subcells the sphere's bounding box covers: unwrapped along a periodic

@@ -25,6 +25,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -74,13 +75,9 @@ namespace GranularCohesive {
     void reset(const int n[3], const bool periodic[3], const Brick &mine,
                const std::vector<Brick> &neighbors, const double boxlo[3], const double prd[3]);
 
-    // leave subcell (i, j, k) of my brick out of the analysis: neither void
-    // nor counted (outside a region)
-    void exclude(int i, int j, int k)
-    {
-      filled_[local_index(i, j, k)] = EXCLUDED;
-      nexcluded_++;
-    }
+    // leave the subcells of my brick whose centre is not inside() out of the
+    // analysis: neither void nor counted (outside a region)
+    void exclude_outside(const std::function<bool(const double *centre)> &inside);
 
     // mark the subcells of my brick that a sphere of radius r at x intersects;
     // x may lie outside the box.  Along a periodic dimension my brick spans
