@@ -106,8 +106,7 @@ def check(args):
 
 
 def run_folder(sweep_folder, row):
-    point = sweep.grid_folder({"gc_kscale": f"{row['gc_kscale']:g}",
-                               "gc_dtscale": f"{row['gc_dtscale']:g}"})
+    point = sweep.grid_folder({"gc_kscale": row["gc_kscale"], "gc_dtscale": row["gc_dtscale"]})
     return sweep_folder / point / sweep.run_name(int(row["model"]), row["tau_ramp"],
                                                  int(row["seed"]))
 
@@ -346,7 +345,10 @@ def main(argv=None):
     sweep.add_run_options(longer, every=600.0)
     args = parser.parse_args(argv)
     args.out = args.out.resolve()
-    return {"run": run, "report": report, "check": check}[args.verb](args)
+    try:
+        return {"run": run, "report": report, "check": check}[args.verb](args)
+    except sweep.DuplicateRun as error:
+        raise SystemExit(f"stiffness_dt: {error}") from None
 
 
 if __name__ == "__main__":

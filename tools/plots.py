@@ -229,6 +229,8 @@ def plot_sweep(folder, out):
 
 def plot_settled_tables(paths, out):
     rows = [row for path in paths for row in sweep.read_results(path)]
+    if len(paths) > 1:    # the same run in two tables is counted once too
+        sweep.check_unique(rows, "the tables " + ", ".join(map(str, paths)), extra=("n",))
     if not rows:
         raise SystemExit(f"plots: no rows in {', '.join(map(str, paths))}")
     for line in plot_settled(rows, out / "fig1c_phi_settled.png", out / "fit.txt"):
@@ -291,7 +293,10 @@ def main(argv=None):
             written.append("voids.png")
     elif args.command == "settled":
         args.out.mkdir(parents=True, exist_ok=True)
-        plot_settled_tables(args.tables, args.out)
+        try:
+            plot_settled_tables(args.tables, args.out)
+        except sweep.DuplicateRun as error:
+            raise SystemExit(f"plots: {error}") from None
         written = ["fig1c_phi_settled.png", "fit.txt"]
     elif args.command == "taps":
         args.out.mkdir(parents=True, exist_ok=True)

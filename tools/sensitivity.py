@@ -147,7 +147,7 @@ def collect(folder):
         if not path.exists():
             continue
         for row in sweep.read_results(path):
-            value = row[knob] if isinstance(row[knob], str) else f"{row[knob]:g}"
+            value = sweep.canonical(row[knob])
             point = folder / knob / sweep.grid_folder({knob: value})
             results.setdefault(knob, {}).setdefault(value, []).extend(
                 with_compression_time([row], point))
@@ -268,7 +268,10 @@ def parse_args(argv):
 
 def main(argv=None):
     args = parse_args(argv)
-    return run(args) if args.verb == "run" else report(args)
+    try:
+        return run(args) if args.verb == "run" else report(args)
+    except sweep.DuplicateRun as error:
+        raise SystemExit(f"sensitivity: {error}") from None
 
 
 if __name__ == "__main__":

@@ -16,6 +16,10 @@ OUT/results.tsv, which keeps the rows of earlier sweeps into the same OUT
 --grid NAME V1 V2 ... (repeatable) runs every combination of the listed
 values of in.settle variables as well: each combination is a sweep folder of
 its own, OUT/NAME=V1,NAME2=W1/, and results.tsv gets a column per NAME.
+A run is named by its grid values, model, tau_ramp and seed, each in one
+canonical spelling (1e-6, 1e-06 and 0.000001 are one value): folder, table
+row, skip and resume agree however a value is typed, and every reader of
+results.tsv refuses a table that has one run twice.
 
 --slurm FILE writes a Slurm job-array script instead of running anything:
 array task I runs run I of the sweep (this tool with --task I, on --np ranks
@@ -33,6 +37,7 @@ writes results.tsv of all runs.
 
 import argparse
 import itertools
+import math
 import os
 import pathlib
 import shlex
@@ -49,19 +54,74 @@ RESULT_COLUMNS = ("model", "tau_ramp", "seed", "n", "hold", "phi_settled", "f_v"
                   "N_structural", "largest", "wall_s")
 
 
+def canonical(value):
+    """The one spelling of a run parameter, whatever form it was typed or read in: a number
+    as %g prints it where that is exact (1e-6, 1e-06 and 0.000001 are all '1e-06'), else
+    the shortest form that reads back as the same number (285.71428 stays itself); text as
+    it is ('shifted', 'sds 1 2 3')."""
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        return str(value)
+    short = f"{number:g}"
+    return short if math.isnan(number) or float(short) == number else repr(number)
+
+
 def run_name(model, tau, seed):
-    return f"model{model}_tau{tau:g}_seed{seed}".replace("+", "")
+    return f"model{int(model)}_tau{canonical(tau)}_seed{int(seed)}".replace("+", "")
 
 
 def grid_folder(point):
     """{'gc_damp': '5', 'pdamp': '20'} -> 'gc_damp=5,pdamp=20' ('' for no grid)."""
-    return ",".join(f"{name}={value}".replace(" ", "_") for name, value in point.items())
+    return ",".join(f"{name}={canonical(value)}".replace(" ", "_")
+                    for name, value in point.items())
+
+
+def table_columns(grid_names):
+    """The columns of a results.tsv: the grid variables, then RESULT_COLUMNS (a grid over
+    hold is the hold column)."""
+    return (*grid_names, *(c for c in RESULT_COLUMNS if c not in grid_names))
+
+
+def identity_columns(columns):
+    """The columns of a results.tsv that name a run: its grid variables (the columns before
+    model), model, tau_ramp, seed."""
+    return (*columns[:columns.index("model")], "model", "tau_ramp", "seed")
+
+
+def run_key(row, columns):
+    """A row's (or a run's) identity: the canonical values of its identity columns."""
+    return tuple(canonical(row[c]) for c in columns)
+
+
+def describe_run(key, columns):
+    return ", ".join(f"{c} {v}" for c, v in zip(columns, key))
+
+
+class DuplicateRun(ValueError):
+    """A table that has one run in two rows."""
+
+
+def check_unique(rows, where, extra=()):
+    """Refuse rows in which one run appears twice (averaging over them would count it
+    twice): DuplicateRun naming the run.  The identity is that of each row's columns, with
+    the columns extra added (n, for rows of several tables)."""
+    seen = {}
+    for number, row in enumerate(rows, 1):
+        names = (*identity_columns(tuple(row)), *extra)
+        key = (names, run_key(row, names))
+        if key in seen:
+            raise DuplicateRun(f"{where}: the run {describe_run(key[1], names)} appears twice "
+                               f"(rows {seen[key]} and {number}); a table counts each run once")
+        seen[key] = number
+    return rows
 
 
 class Run:
     """One settling run of the sweep."""
 
     def __init__(self, args, model, tau, seed, point):
+        point = {name: canonical(value) for name, value in point.items()}
         self.model, self.tau, self.seed, self.point = model, tau, seed, point
         self.folder = args.out / grid_folder(point) / run_name(model, tau, seed)
         self.table_path = self.folder / "settle.dat"
@@ -69,7 +129,7 @@ class Run:
         self.started = None
         # --var and grid values take the place of the defaults (a grid of hold values)
         variables = {"potentials": str(ROOT / "potentials"), "model": str(model),
-                     "tau": f"{tau:g}", "seed": str(seed), "n": str(args.n),
+                     "tau": canonical(tau), "seed": str(seed), "n": str(args.n),
                      "hold": f"{args.hold:g}", **dict(args.var), **point}
         if args.dt is not None:
             variables["dt"] = f"{args.dt:g}"
@@ -159,27 +219,24 @@ class Run:
 
 def write_results(path, runs, grid_names=()):
     """results.tsv of the finished runs, keeping the rows of other sweeps into the same
-    folder (same columns) that this sweep does not have."""
+    folder (same columns) that this sweep does not have.  Rows are matched by run_key, so a
+    run is one row however its values were spelled; a table in which earlier tools left a
+    run twice is written back with it once (this sweep's row, or the last one)."""
     rows = [run.result() for run in runs if run.done()]
-    columns = (*grid_names, *RESULT_COLUMNS)
-    key_columns = (*grid_names, "model", "tau_ramp", "seed")
-
-    def key(row):
-        return tuple(str(row[c]) if isinstance(row[c], str) else f"{row[c]:g}"
-                     for c in key_columns)
-
-    earlier = read_results(path) if path.exists() else []
+    columns = table_columns(grid_names)
+    key_columns = identity_columns(columns)
+    earlier = read_rows(path) if path.exists() else []
     if earlier and tuple(earlier[0]) == columns:
-        ours = {key(row) for row in rows}
-        rows += [row for row in earlier if key(row) not in ours]
+        by_key = {run_key(row, key_columns): row for row in earlier}
+        by_key.update({run_key(row, key_columns): row for row in rows})
+        rows = list(by_key.values())
     # written aside and renamed: array tasks that finish together never mix their tables
     partial = path.with_name(f".{path.name}.{os.getpid()}")
     with open(partial, "w", encoding="utf-8") as handle:
         handle.write("\t".join(columns) + "\n")
-        for row in sorted(rows, key=lambda r: tuple(str(r[c]) for c in grid_names)
+        for row in sorted(rows, key=lambda r: tuple(canonical(r[c]) for c in grid_names)
                           + (r["model"], r["tau_ramp"], r["seed"])):
-            handle.write("\t".join(row[c] if isinstance(row[c], str) else f"{row[c]:g}"
-                                    for c in columns) + "\n")
+            handle.write("\t".join(canonical(row[c]) for c in columns) + "\n")
     os.replace(partial, path)
     return rows
 
@@ -223,12 +280,18 @@ def number_or_text(word):
         return word
 
 
-def read_results(path):
+def read_rows(path):
     """results.tsv -> list of dicts (numbers as floats, other grid values as text)."""
     with open(path, encoding="utf-8") as handle:
         header = handle.readline().rstrip("\n").split("\t")
         return [dict(zip(header, map(number_or_text, line.rstrip("\n").split("\t"))))
                 for line in handle if line.strip()]
+
+
+def read_results(path):
+    """The rows of a results.tsv, refused (DuplicateRun naming the run) if a run is in it
+    twice: what every reader of sweep tables uses."""
+    return check_unique(read_rows(path), str(path))
 
 
 def add_run_options(parser, every):

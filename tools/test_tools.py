@@ -390,6 +390,62 @@ class SweepAndPlotsTest(unittest.TestCase):
         with self.assertRaises(SystemExit):
             sweep.main(argv + ["--grid", "seed", "1", "2"])
 
+    def test_a_value_is_one_run_however_it_is_spelled(self):
+        # the command: ptemp typed as 1e-6, which %g prints as 1e-06
+        argv = ["--models", "4", "--tau", "100", "1000", "10000", "--seeds", "1", "--n", "500",
+                "--hold", "50", "--jobs", "2", "--grid", "ptemp", "1e-6", "--lmp", str(self.fake),
+                "--out", str(self.path / "spell"), "--every", "1000"]
+        self.assertEqual(sweep.main(argv), 0)
+        rows = sweep.read_results(self.path / "spell/results.tsv")
+        self.assertEqual(len(rows), 3)
+        self.assertEqual(sorted(r["tau_ramp"] for r in rows), [100, 1000, 10000])
+        self.assertTrue((self.path / "spell/ptemp=1e-06/model4_tau100_seed1").is_dir())
+        # other spellings of the same value, and of tau: the same runs, found again
+        for spelling in ("1e-06", "0.000001", "1.0e-6"):
+            again = argv[:]
+            again[again.index("1e-6")] = spelling
+            again[again.index("10000")] = "1e4"
+            self.assertEqual(sweep.main(again), 0)
+            self.assertEqual(len(sweep.read_results(self.path / "spell/results.tsv")), 3)
+        self.assertEqual(len(self.calls()), 3, "a respelled run was run again")
+        # a second value into the same folder adds its own rows only
+        more = argv[:]
+        more[more.index("1e-6")] = "2.50e-6"
+        self.assertEqual(sweep.main(more), 0)
+        rows = sweep.read_results(self.path / "spell/results.tsv")
+        self.assertEqual(sorted({r["ptemp"] for r in rows}), [1e-6, 2.5e-6])
+        self.assertEqual(len(rows), 6)
+        self.assertEqual(sweep.canonical("285.71428"), "285.71428")   # %g would round it
+        self.assertEqual(sweep.canonical(" 5.0"), "5")
+        self.assertEqual(sweep.canonical("sds 1 2 3"), "sds 1 2 3")
+
+    def test_a_table_that_has_a_run_twice_is_refused(self):
+        self.run_sweep(["100", "1000"])
+        table = self.path / "sweep/results.tsv"
+        lines = table.read_text().splitlines()
+        # the second row again, its tau spelled as the old bug left it in another form
+        twice = lines[2].split("\t")
+        twice[1] = "1e+02" if twice[1] == "100" else "1.0e3"
+        table.write_text("\n".join(lines + ["\t".join(twice)]) + "\n")
+        with self.assertRaisesRegex(sweep.DuplicateRun, "model 1, tau_ramp 1.*appears twice"):
+            sweep.read_results(table)
+        with self.assertRaisesRegex(SystemExit, "plots: .*model 1, tau_ramp 1.*appears twice"):
+            plots.main(["settled", str(table), "--out", str(self.path / "refused")])
+        # the sensitivity study and the stiffness study read such tables too
+        for reader, folder in ((sensitivity, "study/base"), (stiffness_dt, "stiffness/m1")):
+            (self.path / folder).mkdir(parents=True)
+            (self.path / folder / "results.tsv").write_text(table.read_text())
+            with self.assertRaisesRegex(SystemExit, "appears twice"):
+                reader.main(["report", str((self.path / folder).parent)])
+        # a rerun of the sweep writes the table back with every run once
+        self.run_sweep(["100", "1000"])
+        self.assertEqual(len(sweep.read_results(table)), 4)
+        # one run in two tables is one run too
+        copy = self.path / "copy.tsv"
+        copy.write_text(table.read_text())
+        with self.assertRaisesRegex(SystemExit, "plots: the tables .*appears twice"):
+            plots.main(["settled", str(table), str(copy), "--out", str(self.path / "refused")])
+
     def test_slurm_job_array(self):
         out, script = self.path / "array", self.path / "m.sbatch"
         argv = ["--models", "1", "4", "--tau", "100", "1000", "--seeds", "1", "--hold", "50",

@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <functional>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -196,18 +197,25 @@ TEST(WallContact, SlidingSpringGrowsThenSaturatesWithTheArmOfThePair)
 {
   const double kn = 1000.0, eta_n0 = 50.0, fc = 0.05, kt = 285.7, xgt = 0.5, mus = 0.5;
   const double delta = 0.01, reff = 0.5, meff = 1.0, vt = 0.2, dt = 0.001;
-  // the wall's critical force follows the pair style's fncrit unless given
-  for (const char *mode : {"net", "shifted"}) {
+  // the wall's critical force follows the pair style's fncrit unless given:
+  // {pair style's, wall's own (empty: none)} and the F_c multiple it adds
+  const std::vector<std::tuple<std::string, std::string, double>> modes = {
+      {"net", "", 0.0},     {"elastic", "", 1.0},      {"shifted", "", 2.0},
+      {"net", "elastic", 1.0}, {"shifted", "net", 0.0}, {"elastic", "shifted", 2.0}};
+  for (const auto &[pair_mode, wall_mode, s] : modes) {
+    const std::string mode = pair_mode + "/" + wall_mode;
     Lammps lmp;
-    lmp.commands(grain_above_floor(0.5 - delta,
-                                   fmt::format("kn {} damp {} cohesion {} 0.01 tangential {} {} {}",
-                                               kn, eta_n0, fc, kt, xgt, mus)));
+    lmp.commands(grain_above_floor(
+        0.5 - delta,
+        fmt::format("kn {} damp {} cohesion {} 0.01 tangential {} {} {}", kn, eta_n0, fc, kt, xgt,
+                    mus),
+        wall_mode.empty() ? "" : "fncrit " + wall_mode));
     lmp.commands(fmt::format("pair_style granular/rognon fncrit {}\npair_coeff * * kn 1000 damp "
                              "5\nset atom 1 vy {}",
-                             mode, vt));
+                             pair_mode, vt));
     const double a = std::sqrt(reff * delta);
     const double fne = kn * a * delta - fc;
-    const double fn0 = std::string(mode) == "shifted" ? std::fabs(fne + 2.0 * fc) : std::fabs(fne);
+    const double fn0 = std::fabs(fne + s * fc);
     const double eta_t = xgt * eta_n0 * meff * a;
     bool saturated = false;
     for (int nstep = 1; nstep <= 200; nstep++) {

@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <string>
 
 using GcTest::Lammps;
@@ -142,12 +143,14 @@ TEST(SingleContact, ZeroLoadOverlapCarriesNoForce)
 }
 
 // sliding spring with the grains held in place: F_t = -(k_t n dt + eta_t) v_t
-// until the Coulomb limit mu_s F_n0 with F_n0 = |F_ne + F_damp + 2 F_c|
+// until the Coulomb limit mu_s F_n0, F_n0 = |F_ne + F_damp + s F_c| with s = 0 (net),
+// 1 (elastic) or 2 (shifted)
 TEST(SingleContact, TangentialSpringGrowsThenSaturatesAtTheCoulombLimit)
 {
   const double kn = 1000.0, eta_n0 = 50.0, fc = 0.05, kt = 285.7, xgt = 0.5, mus = 0.5;
   const double delta = 0.01, reff = 0.25, meff = 0.5, vt = 0.2, dt = 0.001;
-  for (const char *mode : {"shifted", "net"}) {
+  const std::map<std::string, double> shift = {{"net", 0.0}, {"elastic", 1.0}, {"shifted", 2.0}};
+  for (const auto &[mode, s] : shift) {
     Lammps lmp;
     lmp.commands(two_grains(1.0, 1.0, 1.0 - delta));
     lmp.commands(fmt::format("pair_style granular/rognon fncrit {}\n"
@@ -158,7 +161,7 @@ TEST(SingleContact, TangentialSpringGrowsThenSaturatesAtTheCoulombLimit)
                              mode, kn, eta_n0, fc, kt, xgt, mus, -vt));
     const double a = sqrt(reff * delta);
     const double fne = kn * a * delta - fc;
-    const double fn0 = std::string(mode) == "shifted" ? std::fabs(fne + 2.0 * fc) : std::fabs(fne);
+    const double fn0 = std::fabs(fne + s * fc);
     const double eta_t = xgt * eta_n0 * meff * a;
     const double flimit = mus * fn0;
     bool saturated = false;
@@ -512,7 +515,7 @@ TEST(Restart, UnknownCoefficientLayoutIsAnError)
   if (GcTest::comm_rank() == 0) {
     std::ifstream in(file, std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const int header[3] = {-4, 13, 4};
+    const int header[3] = {-5, 13, 4};
     const std::string pattern(reinterpret_cast<const char *>(header), sizeof(header));
     const auto where = bytes.find(pattern);
     ASSERT_NE(where, std::string::npos) << "no pair restart header in " << file;
@@ -524,8 +527,54 @@ TEST(Restart, UnknownCoefficientLayoutIsAnError)
   MPI_Barrier(MPI_COMM_WORLD);
   Lammps lmp(GcTest::one_rank());
   const std::string message = lmp.error_of("read_restart " + patched);
-  EXPECT_NE(message.find("coefficient layout version 4 with 14 values"), std::string::npos)
+  EXPECT_NE(message.find("coefficient layout version 5 with 14 values"), std::string::npos)
       << message;
+}
+
+// fncrit elastic comes back from a restart file (the Coulomb limit single()
+// reports); a file that claims an older layout cannot carry it
+TEST(Restart, FncritElasticIsKeptAndOlderLayoutsCannotCarryIt)
+{
+  const GcTest::ScratchFile original("rognon_elastic", "restart"),
+      old_file("rognon_elastic_layout4", "restart");
+  const double kn = 1000.0, fc = 0.05, delta = 0.01, reff = 0.25;
+  {
+    Lammps lmp;
+    lmp.commands(two_grains(1.0, 1.0, 1.0 - delta) +
+                 fmt::format("pair_style granular/rognon fncrit elastic
+"
+                             "pair_coeff * * kn {} damp 50 cohesion {} 0.01 tangential 285.7 0.5 "
+                             "0.5
+run 0 post no
+write_restart {}",
+                             kn, fc, original.path));
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (GcTest::comm_rank() == 0) {
+    std::ifstream in(original.path, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const int header[3] = {-5, 13, 4};
+    const auto where =
+        bytes.find(std::string(reinterpret_cast<const char *>(header), sizeof(header)));
+    ASSERT_NE(where, std::string::npos);
+    const int version4 = -4;
+    bytes.replace(where, sizeof(int), std::string(reinterpret_cast<const char *>(&version4), 4));
+    std::ofstream(old_file.path, std::ios::binary) << bytes;
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  Lammps again(GcTest::one_rank());
+  again.commands("read_restart " + original.path +
+                 "
+compute pl all pair/local p6
+run 0 post no");
+  auto *column = static_cast<double *>(
+      lammps_extract_compute(again.get(), "pl", LMP_STYLE_LOCAL, LMP_TYPE_VECTOR));
+  ASSERT_NE(column, nullptr);
+  // at rest: F_n0 = |F_ne + F_c| = the Hertz force alone
+  EXPECT_NEAR(column[0], kn * std::sqrt(reff * delta) * delta, 1e-13);
+  Lammps old(GcTest::one_rank());
+  const std::string message = old.error_of("read_restart " + old_file.path);
+  EXPECT_NE(message.find("unknown fncrit value 2"), std::string::npos) << message;
 }
 
 // a file of layout 3 (before the grow setting) is read with grow 1; the
@@ -546,7 +595,7 @@ TEST(Restart, GrowIsKeptAndLayout3FilesAreStillRead)
   if (GcTest::comm_rank() == 0) {
     std::ifstream in(original.path, std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const int header[3] = {-4, 13, 4};
+    const int header[3] = {-5, 13, 4};
     const auto where =
         bytes.find(std::string(reinterpret_cast<const char *>(header), sizeof(header)));
     ASSERT_NE(where, std::string::npos);

@@ -20,6 +20,21 @@ namespace GranularCohesive {
   // where a rolling or twisting term of a type pair comes from
   enum TermSource { TERM_NONE = 0, TERM_COEFF = 1, TERM_FIX = 2 };
 
+  // which normal force the Coulomb limits of sliding, rolling and twisting
+  // scale with (the values are those of restart files):
+  // shifted |F_ne + F_damp + 2 F_c|, net |F_ne + F_damp|,
+  // elastic |F_ne + F_damp + F_c| (the repulsive part alone)
+  enum FnCrit { FNCRIT_SHIFTED = 0, FNCRIT_NET = 1, FNCRIT_ELASTIC = 2 };
+
+  // what the convention adds to the net normal force of a pair with
+  // cohesive force fc
+  inline double fncrit_shift(int mode, double fc)
+  {
+    if (mode == FNCRIT_SHIFTED) return 2.0 * fc;
+    if (mode == FNCRIT_ELASTIC) return fc;
+    return 0.0;
+  }
+
   // contact law of one pair of grain types
   struct ContactParam {
     double kn;             // Hertz stiffness: F = kn sqrt(R_eff) delta^(3/2)

@@ -94,6 +94,15 @@ int GranularCohesive::parse_contact_param(LAMMPS *lmp, const std::string &comman
   return iarg;
 }
 
+int GranularCohesive::parse_fncrit(LAMMPS *lmp, const std::string &command, const char *word)
+{
+  if (strcmp(word, "net") == 0) return FNCRIT_NET;
+  if (strcmp(word, "elastic") == 0) return FNCRIT_ELASTIC;
+  if (strcmp(word, "shifted") == 0) return FNCRIT_SHIFTED;
+  lmp->error->all(FLERR, "{} fncrit must be net, elastic or shifted, got {}", command, word);
+  return FNCRIT_NET;
+}
+
 void GranularCohesive::apply_friction_fixes(ContactParam &p, const FixFrictionRolling *rolling,
                                             const FixFrictionTwisting *twisting)
 {

@@ -2,7 +2,8 @@
    GRANULAR_COHESIVE package for LAMMPS
 
    The contact-law keywords shared by pair_coeff of pair granular/rognon
-   and fix wall/rognon: kn, damp, cohesion, tangential, rolling, twisting.
+   and fix wall/rognon: kn, damp, cohesion, tangential, rolling, twisting,
+   and the fncrit convention of their settings.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_GRANULAR_COHESIVE_CONTACT_PARAM_H
@@ -23,6 +24,10 @@ namespace GranularCohesive {
   // command in error messages ("Pair_coeff granular/rognon").
   int parse_contact_param(LAMMPS *lmp, const std::string &command, int narg, char **arg, int iarg,
                           ContactParam &p);
+
+  // the FnCrit value of the word net, elastic or shifted given to keyword
+  // fncrit of command (an error names any other word)
+  int parse_fncrit(LAMMPS *lmp, const std::string &command, const char *word);
 
   // the fixes' rolling and twisting terms (nullptr: no such fix) for a
   // parameter set without terms of its own

@@ -40,12 +40,12 @@ static constexpr double INF = std::numeric_limits<double>::infinity();
 /* ----------------------------------------------------------------------
    fix ID group wall/rognon kn K damp ETA [cohesion ...] [tangential ...]
        [rolling ...] [twisting ...] xplane|yplane|zplane LO HI | region ID
-       [fncrit net|shifted] [wiggle A PERIOD]
+       [fncrit net|elastic|shifted] [wiggle A PERIOD]
 ------------------------------------------------------------------------- */
 
 FixWallRognon::FixWallRognon(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), axis(0), lo(-INF), hi(INF), region(nullptr), nslots(1),
-    width(HISTORY_SIZE), restart_mismatch(0), shifted(-1), wiggle(0), amplitude(0.0), period(0.0),
+    width(HISTORY_SIZE), restart_mismatch(0), fncrit(-1), wiggle(0), amplitude(0.0), period(0.0),
     wiggle_origin(0.0), history(nullptr), force_flag(0)
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
@@ -64,12 +64,7 @@ FixWallRognon::FixWallRognon(LAMMPS *lmp, int narg, char **arg) :
   while (iarg < narg) {
     if (strcmp(arg[iarg], "fncrit") == 0) {
       if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix wall/rognon fncrit", error);
-      if (strcmp(arg[iarg + 1], "shifted") == 0)
-        shifted = 1;
-      else if (strcmp(arg[iarg + 1], "net") == 0)
-        shifted = 0;
-      else
-        error->all(FLERR, "Fix wall/rognon fncrit must be net or shifted, got {}", arg[iarg + 1]);
+      fncrit = GranularCohesive::parse_fncrit(lmp, "Fix wall/rognon", arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "wiggle") == 0) {
       iarg += set_wiggle(narg - iarg, &arg[iarg]);
@@ -188,14 +183,14 @@ void FixWallRognon::init()
 void FixWallRognon::apply_friction_fixes()
 {
   // without the keyword, the critical force rule of the pair style (net without it)
-  bool shift = (shifted == 1);
-  if (shifted < 0) {
+  int mode = fncrit;
+  if (mode < 0) {
     const auto *pair =
         dynamic_cast<PairGranularRognon *>(force->pair_match("granular/rognon", 1, 0));
-    shift = pair && pair->fncrit_shifted();
+    mode = pair ? pair->fncrit() : GranularCohesive::FNCRIT_NET;
   }
   param = own;
-  param.fn0_shift = shift ? 2.0 * param.fc : 0.0;
+  param.fn0_shift = GranularCohesive::fncrit_shift(mode, param.fc);
   auto rolling = modify->get_fix_by_style("^friction/rolling$");
   auto twisting = modify->get_fix_by_style("^friction/twisting$");
   const auto *fix_rolling = rolling.empty() ? nullptr

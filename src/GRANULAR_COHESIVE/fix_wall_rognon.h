@@ -60,7 +60,7 @@ class FixWallRognon : public Fix {
   int width;                   // doubles per grain in history
   std::vector<int> slot_of;    // region contact -> its record
   int restart_mismatch;        // 1: per-atom records of another wall style were read
-  int shifted;    // fncrit: 1 shifted, 0 net, -1 (default) that of pair granular/rognon
+  int fncrit;    // GranularCohesive::FnCrit, -1 (default): that of pair granular/rognon
   int wiggle;     // 1: planes oscillate along their normal
   double amplitude, period, wiggle_origin;
   int parse_planes(int, char **, int);

@@ -147,7 +147,7 @@ void PairGranularRognon::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style granular/rognon [fncrit net|shifted] [grow G]
+   pair_style granular/rognon [fncrit net|elastic|shifted] [grow G]
 ------------------------------------------------------------------------- */
 
 void PairGranularRognon::settings(int narg, char **arg)
@@ -159,13 +159,7 @@ void PairGranularRognon::settings(int narg, char **arg)
     if (strcmp(arg[iarg], "fncrit") == 0) {
       if (iarg + 2 > narg)
         utils::missing_cmd_args(FLERR, "pair_style granular/rognon fncrit", error);
-      if (strcmp(arg[iarg + 1], "shifted") == 0)
-        fncrit_mode = FNCRIT_SHIFTED;
-      else if (strcmp(arg[iarg + 1], "net") == 0)
-        fncrit_mode = FNCRIT_NET;
-      else
-        error->all(FLERR, "Unknown pair_style granular/rognon fncrit value {}: use shifted or net",
-                   arg[iarg + 1]);
+      fncrit_mode = parse_fncrit(lmp, "Pair_style granular/rognon", arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "grow") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style granular/rognon grow", error);
@@ -445,7 +439,7 @@ double PairGranularRognon::init_one(int i, int j)
     mix_param(i, j);
   }
   Param &p = param[i][j];
-  p.fn0_shift = (fncrit_mode == FNCRIT_SHIFTED) ? 2.0 * p.fc : 0.0;
+  p.fn0_shift = fncrit_shift(fncrit_mode, p.fc);
   param[j][i] = p;
 
   double reach = p.attracts() ? p.range : 0.0;
@@ -780,14 +774,16 @@ void PairGranularRognon::eval()
 /* ----------------------------------------------------------------------
    restart: a header (minus the layout version, values and flags per
    coefficient set), the global settings, then the coefficients of every set
-   I <= J.  Layout 4 adds the radius growth factor (grow) to the settings;
+   I <= J.  Layout 5 is layout 4 with fncrit elastic (value 2) allowed, so
+   that older readers refuse it; layout 4 adds the radius growth factor
+   (grow) to the settings;
    layout 3 has the rolling and twisting terms given in pair_coeff
    (the fixes' values are not stored: the fixes are defined again); layout 2
    has 7 values and 2 flags; files of layout 1 had no header and start with
    fncrit_mode >= 0.
 ------------------------------------------------------------------------- */
 
-static constexpr int RESTART_VERSION = 4;
+static constexpr int RESTART_VERSION = 5;
 static constexpr int RESTART_VALUES = 13, RESTART_FLAGS = 4;
 static constexpr int RESTART_VALUES_V2 = 7, RESTART_FLAGS_V2 = 2;
 enum { RESTART_TWIST_NONE = 0, RESTART_TWIST_MARSHALL = 1, RESTART_TWIST_SDS = 2 };
@@ -810,7 +806,7 @@ void PairGranularRognon::read_restart_settings(FILE *fp)
     if (first < 0) {
       int counts[2];
       utils::sfread(FLERR, counts, sizeof(int), 2, fp, nullptr, error);
-      const bool known = ((-first == RESTART_VERSION || -first == 3) &&
+      const bool known = ((-first >= 3 && -first <= RESTART_VERSION) &&
                           counts[0] == RESTART_VALUES && counts[1] == RESTART_FLAGS) ||
           (-first == 2 && counts[0] == RESTART_VALUES_V2 && counts[1] == RESTART_FLAGS_V2);
       if (!known)
@@ -822,6 +818,10 @@ void PairGranularRognon::read_restart_settings(FILE *fp)
       utils::sfread(FLERR, &fncrit_mode, sizeof(int), 1, fp, nullptr, error);
     } else
       fncrit_mode = first;
+    if (fncrit_mode != FNCRIT_NET && fncrit_mode != FNCRIT_SHIFTED &&
+        (fncrit_mode != FNCRIT_ELASTIC || -first < 5))
+      error->one(FLERR, "Pair granular/rognon: the restart file has an unknown fncrit value {}",
+                 fncrit_mode);
     utils::sfread(FLERR, &restart_history_terms, sizeof(int), 1, fp, nullptr, error);
     radius_growth = 1.0;
     if (-first >= 4) utils::sfread(FLERR, &radius_growth, sizeof(double), 1, fp, nullptr, error);

@@ -42,12 +42,11 @@ class PairGranularRognon : public Pair {
   void transfer_history(double *, double *, int, int) override;
 
   using Param = GranularCohesive::ContactParam;
-  // the Coulomb limits use |F_n + 2 F_c| (fncrit shifted) rather than |F_n|
-  bool fncrit_shifted() const { return fncrit_mode == FNCRIT_SHIFTED; }
+  // the Coulomb limit convention (GranularCohesive::FnCrit)
+  int fncrit() const { return fncrit_mode; }
 
  protected:
-  enum { FNCRIT_SHIFTED, FNCRIT_NET };
-  int fncrit_mode;    // Coulomb limit convention, see doc/pair_granular_rognon.rst
+  int fncrit_mode;    // GranularCohesive::FnCrit, see doc/pair_granular_rognon.rst
 
   Param **param;
   double dt;
