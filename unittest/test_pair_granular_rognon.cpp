@@ -541,12 +541,9 @@ TEST(Restart, FncritElasticIsKeptAndOlderLayoutsCannotCarryIt)
   {
     Lammps lmp;
     lmp.commands(two_grains(1.0, 1.0, 1.0 - delta) +
-                 fmt::format("pair_style granular/rognon fncrit elastic
-"
+                 fmt::format("pair_style granular/rognon fncrit elastic\n"
                              "pair_coeff * * kn {} damp 50 cohesion {} 0.01 tangential 285.7 0.5 "
-                             "0.5
-run 0 post no
-write_restart {}",
+                             "0.5\nrun 0 post no\nwrite_restart {}",
                              kn, fc, original.path));
   }
   MPI_Barrier(MPI_COMM_WORLD);
@@ -564,9 +561,7 @@ write_restart {}",
   MPI_Barrier(MPI_COMM_WORLD);
   Lammps again(GcTest::one_rank());
   again.commands("read_restart " + original.path +
-                 "
-compute pl all pair/local p6
-run 0 post no");
+                 "\ncompute pl all pair/local p6\nrun 0 post no");
   auto *column = static_cast<double *>(
       lammps_extract_compute(again.get(), "pl", LMP_STYLE_LOCAL, LMP_TYPE_VECTOR));
   ASSERT_NE(column, nullptr);

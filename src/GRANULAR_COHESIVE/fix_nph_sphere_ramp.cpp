@@ -103,8 +103,11 @@ void FixNPHSphereRamp::find_target_variable()
   if (target_name.empty()) return;
   auto *variable = input->variable;
   target_var = variable->find(target_name.c_str());
-  if (target_var < 0)
-    target_var = variable->internal_create(const_cast<char *>(target_name.c_str()), 0.0);
+  if (target_var < 0) {
+    // the variable command's own path: Variable::internal_create is newer than LAMMPS 2025
+    variable->set(target_name + " internal 0.0");
+    target_var = variable->find(target_name.c_str());
+  }
   if (!variable->internalstyle(target_var))
     error->all(FLERR, "Fix nph/sphere/ramp target variable {} exists and is not internal-style",
                target_name);
