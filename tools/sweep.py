@@ -362,6 +362,8 @@ def parse_args(argv):
     if set(names) & {"model", "tau", "seed", "n"}:
         parser.error("model, tau, seed and n have options of their own (--models, --tau, ...)")
     args.out = args.out.resolve()
+    if os.sep in str(args.lmp):     # a path, not a name on PATH: runs start in their folders
+        args.lmp = args.lmp.resolve()
     return args
 
 

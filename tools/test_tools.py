@@ -15,6 +15,7 @@ import numpy as np
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "bench"))
 import gc_analysis  # noqa: E402
+import kinetics  # noqa: E402
 import lammps_runs  # noqa: E402
 import plots  # noqa: E402
 import sensitivity  # noqa: E402
@@ -305,6 +306,10 @@ class SweepAndPlotsTest(unittest.TestCase):
             phi += 1e-3 * (int(var["seed"]) % 7)
             test_tools.write_table(pathlib.Path("settle.dat"), model=int(var["model"]),
                                    tau=tau, hold=float(var["hold"]), phi_end=phi)
+            pathlib.Path(words[words.index("-log") + 1]).write_text(
+                "fix baro all nph/sphere/ramp iso 0.0 ${{ptarg}} ${{pdamp}} ptemp 1e-4 ramp 1\\n"
+                "fix baro all nph/sphere/ramp iso 0.0 1e-3 " + var.get("pdamp", "20.0")
+                + " ptemp " + var.get("ptemp", "1e-4") + " drag 0.0 ramp " + var["tau"] + "\\n")
             with open("{self.path}/calls", "a") as calls:
                 calls.write(var["model"] + " " + var["tau"] + " " + var["hold"] + " "
                             + var.get("resume", "-") + " " + words[words.index("-log") + 1]
@@ -445,6 +450,31 @@ class SweepAndPlotsTest(unittest.TestCase):
         copy.write_text(table.read_text())
         with self.assertRaisesRegex(SystemExit, "plots: the tables .*appears twice"):
             plots.main(["settled", str(table), str(copy), "--out", str(self.path / "refused")])
+
+    def test_kinetics_table_of_barostat_masses(self):
+        argv = ["--models", "4", "--tau", "100", "1000", "--seeds", "1", "2", "--n", "500",
+                "--hold", "50", "--jobs", "2", "--grid", "pdamp", "10", "20",
+                "--lmp", str(self.fake), "--out", str(self.path / "mass"), "--every", "1000"]
+        self.assertEqual(sweep.main(argv), 0)
+        out = self.path / "kinetics"
+        self.assertEqual(kinetics.main([str(self.path / "mass"), "--out", str(out)]), 0)
+        lines = (out / "table.tsv").read_text().splitlines()
+        header = lines[0].split("\t")
+        rows = [dict(zip(header, line.split("\t"))) for line in lines[1:]]
+        self.assertEqual(len(rows), 4)
+        entry = next(r for r in rows if r["grid"] == "pdamp=10" and r["tau_ramp"] == "1000")
+        self.assertEqual(entry["seeds"], "2")
+        volume = 500 * kinetics.MEAN_GRAIN_VOLUME / 0.05       # the stand-in starts at 0.05
+        w_per_v0 = 501 * 1e-4 * 10 ** 2 / volume
+        self.assertAlmostEqual(float(entry["W_per_V0"]) / w_per_v0, 1.0, places=3)
+        self.assertAlmostEqual(float(entry["t_c"]) / (w_per_v0 * 1000 / 1e-3) ** (1 / 3), 1.0,
+                               places=3)
+        self.assertAlmostEqual(float(entry["P_dev"]), 0.02, places=4)   # P = 0.98 P_target
+        self.assertEqual(float(entry["phi_swing"]), 0.0)
+        self.assertGreater((out / "kinetics.png").stat().st_size, 5000)
+        self.assertEqual(kinetics.barostat_settings(
+            "fix b all nph/sphere/ramp iso 0 2e-3 7 ptemp 1e-5 drag 0.5 ramp 10\n"),
+            (2e-3, 7.0, 1e-5, 0.5))
 
     def test_slurm_job_array(self):
         out, script = self.path / "array", self.path / "m.sbatch"
