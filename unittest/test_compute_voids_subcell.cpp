@@ -550,9 +550,12 @@ TEST(VoidsMerge, LabelsAreTheSameOnEveryRankCount)
 TEST(VoidsMerge, RoundsFollowTheProcessorGrid)
 {
   LAMMPS_NS::GranularCohesive::VoidGrid::Traffic traffic;
-  Lammps probe;
-  probe.commands(empty_box(4, 4, 4));
-  const int *grid = probe->comm->procgrid;
+  int grid[3];
+  {    // one instance at a time: LAMMPS 2025 gives a second one no plugin styles
+    Lammps probe;
+    probe.commands(empty_box(4, 4, 4));
+    std::copy(probe->comm->procgrid, probe->comm->procgrid + 3, grid);
+  }
   const int diameter = grid[0] / 2 + grid[1] / 2 + grid[2] / 2;
   random_labels(MPI_COMM_WORLD, 0.05, traffic);
   int rounds = 0;

@@ -177,13 +177,15 @@ TEST(PressureRamp, TargetVariableReportsTheTargetWhateverTheCoupling)
     }
   }
   // an internal variable defined by the input is used; one of another style is an error
-  Lammps lmp;
-  lmp.commands(packing());
-  lmp.commands(FRICTIONAL);
-  lmp.commands("variable mine internal -1\n"
-               "fix baro all nph/sphere/ramp iso 0.0 0.02 5.0 ptemp 1e-4 ramp 10.0 target mine\n"
-               "run 200 post no");
-  EXPECT_NEAR(lmp->input->variable->compute_equal("v_mine"), 0.002, 1e-15);
+  {    // one instance at a time: LAMMPS 2025 gives a second one no plugin styles
+    Lammps lmp;
+    lmp.commands(packing());
+    lmp.commands(FRICTIONAL);
+    lmp.commands("variable mine internal -1\n"
+                 "fix baro all nph/sphere/ramp iso 0.0 0.02 5.0 ptemp 1e-4 ramp 10.0 target mine\n"
+                 "run 200 post no");
+    EXPECT_NEAR(lmp->input->variable->compute_equal("v_mine"), 0.002, 1e-15);
+  }
   Lammps other;
   other.commands(packing());
   other.commands(FRICTIONAL);

@@ -20,6 +20,7 @@
 #include <iterator>
 #include <map>
 #include <string>
+#include <vector>
 
 using GcTest::Lammps;
 using GcTest::max_relative_difference;
@@ -196,8 +197,12 @@ TEST(SingleContact, ReopenedContactStartsWithoutSpring)
                                           "0.5\nvelocity all set 0.0 0.0 0.0\n"
                                           "set atom 2 vy {}\n",
                                           cohesion, -vt);
-    Lammps fresh;
-    fresh.commands(two_grains(1.0, 1.0, 0.99) + model + "run 1 post no");
+    std::vector<double> f_fresh;
+    {    // one instance at a time: LAMMPS 2025 gives a second one no plugin styles
+      Lammps fresh;
+      fresh.commands(two_grains(1.0, 1.0, 0.99) + model + "run 1 post no");
+      f_fresh = fresh.gather("f");
+    }
     Lammps reopened;
     reopened.commands(two_grains(1.0, 1.0, 0.99) + model + "run 20 post no");
     const double loaded = reopened.gather("f")[1];
@@ -206,7 +211,7 @@ TEST(SingleContact, ReopenedContactStartsWithoutSpring)
     reopened.commands("set atom 2 x 1.05\nrun 1 post no");
     if (*cohesion) EXPECT_GT(reopened.gather("f")[0], 0.0) << "cohesion across the gap";
     reopened.commands("set atom 2 x 0.99\nrun 1 post no");
-    const auto f = reopened.gather("f"), f_fresh = fresh.gather("f");
+    const auto f = reopened.gather("f");
     EXPECT_DOUBLE_EQ(f[1], f_fresh[1]) << cohesion;
     EXPECT_DOUBLE_EQ(f[0], f_fresh[0]) << cohesion;
     EXPECT_GT(std::fabs(loaded), 1.5 * std::fabs(f_fresh[1])) << "a spring that could be lost";
@@ -559,14 +564,16 @@ TEST(Restart, FncritElasticIsKeptAndOlderLayoutsCannotCarryIt)
     std::ofstream(old_file.path, std::ios::binary) << bytes;
   }
   MPI_Barrier(MPI_COMM_WORLD);
-  Lammps again(GcTest::one_rank());
-  again.commands("read_restart " + original.path +
-                 "\ncompute pl all pair/local p6\nrun 0 post no");
-  auto *column = static_cast<double *>(
-      lammps_extract_compute(again.get(), "pl", LMP_STYLE_LOCAL, LMP_TYPE_VECTOR));
-  ASSERT_NE(column, nullptr);
-  // at rest: F_n0 = |F_ne + F_c| = the Hertz force alone
-  EXPECT_NEAR(column[0], kn * std::sqrt(reff * delta) * delta, 1e-13);
+  {
+    Lammps again(GcTest::one_rank());
+    again.commands("read_restart " + original.path +
+                   "\ncompute pl all pair/local p6\nrun 0 post no");
+    auto *column = static_cast<double *>(
+        lammps_extract_compute(again.get(), "pl", LMP_STYLE_LOCAL, LMP_TYPE_VECTOR));
+    ASSERT_NE(column, nullptr);
+    // at rest: F_n0 = |F_ne + F_c| = the Hertz force alone
+    EXPECT_NEAR(column[0], kn * std::sqrt(reff * delta) * delta, 1e-13);
+  }
   Lammps old(GcTest::one_rank());
   const std::string message = old.error_of("read_restart " + old_file.path);
   EXPECT_NE(message.find("unknown fncrit value 2"), std::string::npos) << message;
@@ -600,9 +607,11 @@ TEST(Restart, GrowIsKeptAndLayout3FilesAreStillRead)
     std::ofstream(old_file.path, std::ios::binary) << bytes;
   }
   MPI_Barrier(MPI_COMM_WORLD);
-  Lammps again;
-  again.commands("read_restart " + original.path + "\nrun 0 post no");
-  EXPECT_DOUBLE_EQ(again->force->pair->cutforce, cutoff);
+  {
+    Lammps again;
+    again.commands("read_restart " + original.path + "\nrun 0 post no");
+    EXPECT_DOUBLE_EQ(again->force->pair->cutforce, cutoff);
+  }
   Lammps old;
   old.commands("read_restart " + old_file.path + "\nrun 0 post no");
   // grow 1: the largest diameter plus D instead of 1.5 times it plus D
