@@ -16,9 +16,9 @@ log (pdamp, ptemp, drag) and computes
   integrated over the volume change from phi_init to a packing); if the fall
   is the barostat's, phi_settled is a function of t_c alone, if it is the
   ramp's, of tau_ramp alone;
-- the barostat's stability over the hold (t >= tau_ramp): the rms of
-  P - P_target over P_targ, and the range of phi over the second half of the
-  hold.
+- the barostat's stability: the rms of P - P_target over P_targ over the
+  whole hold (t >= tau_ramp: how the box rings after the ramp) and over its
+  second half (the settled state), and the range of phi over that second half.
 
 Rows are averaged over seeds (mean +- standard error) for each model,
 tau_ramp and set of grid values; table.tsv, table.rst and kinetics.png go to
@@ -45,7 +45,8 @@ MEAN_GRAIN_VOLUME = 39.0 * math.pi / 125.0    # 50:50 of diameters 1.0 and 1.4
 BAROSTAT = re.compile(r"^fix\s+\S+\s+all\s+nph/sphere/ramp\s+iso\s+\S+\s+(\S+)\s+(\S+)(.*)$",
                       re.MULTILINE)
 COLUMNS = ("model", "tau_ramp", "grid", "pdamp", "ptemp", "drag", "W_per_V0", "t_c", "seeds",
-           "phi", "phi_se", "f_v", "N_dv", "N_structural", "largest", "P_dev", "phi_swing")
+           "phi", "phi_se", "f_v", "N_dv", "N_structural", "largest", "P_dev", "P_dev_late",
+           "phi_swing")
 
 
 def barostat_settings(log_text):
@@ -65,15 +66,19 @@ def barostat_settings(log_text):
 
 
 def hold_stability(table, p_targ):
-    """(rms(P - P_target) / P_targ over the hold, range of phi over its second half)."""
+    """rms(P - P_target) / P_targ over the hold and over its second half, and the range of
+    phi over that second half."""
     time, tau = table["time"], table.tau_ramp
     hold = time >= tau
     if not hold.any():
-        return math.nan, math.nan
-    deviation = table["P"][hold] - table["P_target"][hold]
+        return math.nan, math.nan, math.nan
     late = time >= tau + 0.5 * (time[-1] - tau)
-    return (float(np.sqrt(np.mean(deviation ** 2)) / p_targ),
-            float(np.ptp(table["phi"][late])))
+    deviation = table["P"] - table["P_target"]
+
+    def rms(rows):
+        return float(np.sqrt(np.mean(deviation[rows] ** 2)) / p_targ)
+
+    return rms(hold), rms(late), float(np.ptp(table["phi"][late]))
 
 
 def run_entry(folder, row, grid_names):
@@ -86,11 +91,11 @@ def run_entry(folder, row, grid_names):
     n = int(row["n"])
     volume = n * MEAN_GRAIN_VOLUME / table["phi"][0]
     w_per_v0 = (n + 1) * ptemp * pdamp ** 2 / volume
-    p_dev, swing = hold_stability(table, p_targ)
+    p_dev, p_dev_late, swing = hold_stability(table, p_targ)
     return {**row, "grid": sweep.grid_folder(point) or "-", "pdamp": pdamp, "ptemp": ptemp,
             "drag": drag, "W_per_V0": w_per_v0,
             "t_c": (w_per_v0 * row["tau_ramp"] / p_targ) ** (1.0 / 3.0),
-            "P_dev": p_dev, "phi_swing": swing}
+            "P_dev": p_dev, "P_dev_late": p_dev_late, "phi_swing": swing}
 
 
 def collect(folders):
@@ -114,7 +119,8 @@ def collect(folders):
                  "phi": phi, "phi_se": phi_se}
         for name in ("pdamp", "ptemp", "drag", "W_per_V0", "t_c"):
             entry[name] = first[name]
-        for name in ("f_v", "N_dv", "N_structural", "largest", "P_dev", "phi_swing"):
+        for name in ("f_v", "N_dv", "N_structural", "largest", "P_dev", "P_dev_late",
+                     "phi_swing"):
             entry[name] = float(np.mean([r[name] for r in runs]))
         entries.append(entry)
     return entries
@@ -127,11 +133,11 @@ def write_tables(entries, out):
             handle.write("\t".join(e[c] if isinstance(e[c], str) else f"{e[c]:.4g}"
                                    for c in COLUMNS) + "\n")
     header = ("model", "tau_ramp", "grid", "W/V0", "t_c", "seeds", "phi_settled", "f_v",
-              "N_dv", "rms(P-P_t)/P_targ", "phi range")
+              "N_dv", "P rms, hold", "P rms, late", "phi range, late")
     lines = [(str(e["model"]), f"{e['tau_ramp']:g}", e["grid"], f"{e['W_per_V0']:.3g}",
               f"{e['t_c']:.3g}", str(e["seeds"]), f"{e['phi']:.4f} +- {e['phi_se']:.4f}",
               f"{e['f_v']:.4f}", f"{e['N_dv']:.1f}", f"{e['P_dev']:.3f}",
-              f"{e['phi_swing']:.4f}") for e in entries]
+              f"{e['P_dev_late']:.3f}", f"{e['phi_swing']:.4f}") for e in entries]
     widths = [max(len(h), *(len(line[k]) for line in lines)) for k, h in enumerate(header)]
     rule = "  ".join("=" * w for w in widths)
     text = [rule, "  ".join(h.ljust(w) for h, w in zip(header, widths)).rstrip(), rule]

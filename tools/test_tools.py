@@ -470,6 +470,7 @@ class SweepAndPlotsTest(unittest.TestCase):
         self.assertAlmostEqual(float(entry["t_c"]) / (w_per_v0 * 1000 / 1e-3) ** (1 / 3), 1.0,
                                places=3)
         self.assertAlmostEqual(float(entry["P_dev"]), 0.02, places=4)   # P = 0.98 P_target
+        self.assertAlmostEqual(float(entry["P_dev_late"]), 0.02, places=4)
         self.assertEqual(float(entry["phi_swing"]), 0.0)
         self.assertGreater((out / "kinetics.png").stat().st_size, 5000)
         self.assertEqual(kinetics.barostat_settings(
