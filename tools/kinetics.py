@@ -16,6 +16,8 @@ log (pdamp, ptemp, drag) and computes
   integrated over the volume change from phi_init to a packing); if the fall
   is the barostat's, phi_settled is a function of t_c alone, if it is the
   ramp's, of tau_ramp alone;
+- t_collapse: when phi first reached COLLAPSED (0.2), the collapse as it
+  happened (the grains' motion resists it, so it is slower than t_c);
 - the barostat's stability: the rms of P - P_target over P_targ over the
   whole hold (t >= tau_ramp: how the box rings after the ramp) and over its
   second half (the settled state), and the range of phi over that second half.
@@ -42,10 +44,11 @@ import gc_analysis  # noqa: E402
 import sweep  # noqa: E402
 
 MEAN_GRAIN_VOLUME = 39.0 * math.pi / 125.0    # 50:50 of diameters 1.0 and 1.4
+COLLAPSED = 0.2                                 # phi of the collapsed gas
 BAROSTAT = re.compile(r"^fix\s+\S+\s+all\s+nph/sphere/ramp\s+iso\s+\S+\s+(\S+)\s+(\S+)(.*)$",
                       re.MULTILINE)
-COLUMNS = ("model", "tau_ramp", "grid", "pdamp", "ptemp", "drag", "W_per_V0", "t_c", "seeds",
-           "phi", "phi_se", "f_v", "N_dv", "N_structural", "largest", "P_dev", "P_dev_late",
+COLUMNS = ("model", "tau_ramp", "grid", "pdamp", "ptemp", "drag", "W_per_V0", "t_c", "t_collapse",
+           "seeds", "phi", "phi_se", "f_v", "N_dv", "N_structural", "largest", "P_dev", "P_dev_late",
            "phi_swing")
 
 
@@ -95,6 +98,7 @@ def run_entry(folder, row, grid_names):
     return {**row, "grid": sweep.grid_folder(point) or "-", "pdamp": pdamp, "ptemp": ptemp,
             "drag": drag, "W_per_V0": w_per_v0,
             "t_c": (w_per_v0 * row["tau_ramp"] / p_targ) ** (1.0 / 3.0),
+            "t_collapse": table.time_to(COLLAPSED),
             "P_dev": p_dev, "P_dev_late": p_dev_late, "phi_swing": swing}
 
 
@@ -119,8 +123,8 @@ def collect(folders):
                  "phi": phi, "phi_se": phi_se}
         for name in ("pdamp", "ptemp", "drag", "W_per_V0", "t_c"):
             entry[name] = first[name]
-        for name in ("f_v", "N_dv", "N_structural", "largest", "P_dev", "P_dev_late",
-                     "phi_swing"):
+        for name in ("t_collapse", "f_v", "N_dv", "N_structural", "largest", "P_dev",
+                     "P_dev_late", "phi_swing"):
             entry[name] = float(np.mean([r[name] for r in runs]))
         entries.append(entry)
     return entries
@@ -132,10 +136,11 @@ def write_tables(entries, out):
         for e in entries:
             handle.write("\t".join(e[c] if isinstance(e[c], str) else f"{e[c]:.4g}"
                                    for c in COLUMNS) + "\n")
-    header = ("model", "tau_ramp", "grid", "W/V0", "t_c", "seeds", "phi_settled", "f_v",
+    header = ("model", "tau_ramp", "grid", "W/V0", "t_c", "t_collapse", "seeds", "phi_settled",
+              "f_v",
               "N_dv", "P rms, hold", "P rms, late", "phi range, late")
     lines = [(str(e["model"]), f"{e['tau_ramp']:g}", e["grid"], f"{e['W_per_V0']:.3g}",
-              f"{e['t_c']:.3g}", str(e["seeds"]), f"{e['phi']:.4f} +- {e['phi_se']:.4f}",
+              f"{e['t_c']:.3g}", f"{e['t_collapse']:.3g}", str(e["seeds"]), f"{e['phi']:.4f} +- {e['phi_se']:.4f}",
               f"{e['f_v']:.4f}", f"{e['N_dv']:.1f}", f"{e['P_dev']:.3f}",
               f"{e['P_dev_late']:.3f}", f"{e['phi_swing']:.4f}") for e in entries]
     widths = [max(len(h), *(len(line[k]) for line in lines)) for k, h in enumerate(header)]
@@ -152,7 +157,7 @@ def plot(entries, path):
         ours = [e for e in entries if e["model"] == model]
         for grid in sorted({e["grid"] for e in ours}):
             line = sorted((e for e in ours if e["grid"] == grid), key=lambda e: e["tau_ramp"])
-            for axis, x in ((axes[row][0], "tau_ramp"), (axes[row][1], "t_c")):
+            for axis, x in ((axes[row][0], "tau_ramp"), (axes[row][1], "t_collapse")):
                 axis.errorbar([e[x] for e in line], [e["phi"] for e in line],
                               [e["phi_se"] for e in line], marker="o", ms=4, capsize=2,
                               label=grid)
@@ -163,7 +168,7 @@ def plot(entries, path):
                                                   for k in ("phi_inf", "A", "B", "tau_slow")))
             axes[row][0].plot(tau, law, "k--", lw=1, label="Nan & Hoy's law")
         axes[row][0].set_xlabel("tau_ramp")
-        axes[row][1].set_xlabel("t_c = (W tau_ramp / (V0 P_targ))^(1/3)")
+        axes[row][1].set_xlabel(f"t_collapse: time to phi = {COLLAPSED}")
         for axis in axes[row]:
             axis.set_xscale("log")
             axis.set_ylabel(f"phi_settled, model {model}")

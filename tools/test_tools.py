@@ -471,6 +471,10 @@ class SweepAndPlotsTest(unittest.TestCase):
                                places=3)
         self.assertAlmostEqual(float(entry["P_dev"]), 0.02, places=4)   # P = 0.98 P_target
         self.assertAlmostEqual(float(entry["P_dev_late"]), 0.02, places=4)
+        # the stand-in's phi rises linearly from 0.05 over the ramp to 0.421, 0.422 (seeds
+        # 1, 2): it reaches 0.2 at 0.15 / 0.371 and 0.15 / 0.372 of tau_ramp
+        expected = 500 * (0.15 / 0.371 + 0.15 / 0.372)
+        self.assertAlmostEqual(float(entry["t_collapse"]), expected, delta=0.1)
         self.assertEqual(float(entry["phi_swing"]), 0.0)
         self.assertGreater((out / "kinetics.png").stat().st_size, 5000)
         self.assertEqual(kinetics.barostat_settings(
