@@ -4,7 +4,7 @@
 # Include after the atoms exist:  include ${potentials}/nan_hoy_model4.mod
 # Overrides: gc_fast, gc_kscale, gc_dtscale, gc_kn, gc_damp, gc_Fc, gc_D, gc_kt,
 # gc_xgt, gc_mu, gc_kr, gc_gr, gc_mur, gc_fncrit, gc_twisting (gc_mu: sliding and
-# marshall twisting; gc_mur: rolling, default gc_mu; gc_fncrit: shifted or net;
+# marshall twisting; gc_mur: rolling, default gc_mu; gc_fncrit: net, elastic or shifted;
 # gc_twisting: marshall or "sds K G MU").
 # Stiffness scale (doc/Speed_benchmarks.rst): k_n = 1000 gc_kscale, default 3
 # (k_n 3000, calibrated; 1 gives the k_n 1000 of before 16 Dec 2026); the other
