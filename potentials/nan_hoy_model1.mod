@@ -17,6 +17,9 @@ if "${gc_fast} == 1" then "variable gc_dtscale index 4"
 variable        gc_kscale index 3.0
 variable        gc_dtscale index 1.0
 variable        gc_dt    index $(0.01*v_gc_dtscale/v_gc_kscale^(1.0/3.0):%.15g)
+# the frictionless, cohesionless grains reach their settled phi about 2500
+# after short ramps (weak damping): the hold in.settle uses unless -var hold
+variable        gc_hold  index 3000.0
 variable        gc_kn    index $(1000.0*v_gc_kscale:%.15g)
 variable        gc_damp  index $(5.0*v_gc_kscale^(2.0/3.0):%.15g)
 

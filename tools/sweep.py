@@ -130,12 +130,12 @@ class Run:
         # --var and grid values take the place of the defaults (a grid of hold values)
         variables = {"potentials": str(ROOT / "potentials"), "model": str(model),
                      "tau": canonical(tau), "seed": str(seed), "n": str(args.n),
-                     "hold": f"{args.hold:g}", **dict(args.var), **point}
+                     **({} if args.hold is None else {"hold": canonical(args.hold)}),
+                     **dict(args.var), **point}
         if args.dt is not None:
             variables["dt"] = f"{args.dt:g}"
         if args.restart_every:
             variables["nrestart"] = str(args.restart_every)
-        self.hold = float(variables["hold"])
         self.command = lammps_runs.command(
             ["-in", ROOT / "examples/settling/in.settle", "-screen", "none"], args.np, args.lmp,
             args.launcher)
@@ -187,7 +187,7 @@ class Run:
         table = self.table()
         if table is None or len(table) == 0:
             return 0.0
-        return min(1.0, table["time"][-1] / (self.tau + self.hold))
+        return min(1.0, table["time"][-1] / (self.tau + float(table.meta["hold"])))
 
     def record_wall(self):
         """Wall time of this run so far (written while it runs, for a sweep that is killed)."""
@@ -211,7 +211,7 @@ class Run:
         settled = table.settled()
         wall = self.folder / "wall_s"
         return {**self.point, "model": self.model, "tau_ramp": self.tau, "seed": self.seed,
-                "n": int(table.meta["n"]), "hold": self.hold,
+                "n": int(table.meta["n"]), "hold": float(table.meta["hold"]),
                 "phi_settled": settled["phi"], "f_v": settled["f_v"], "N_dv": settled["N_dv"],
                 "N_structural": settled["N_structural"], "largest": settled["largest"],
                 "wall_s": float(wall.read_text()) if wall.exists() else float("nan")}
@@ -322,7 +322,8 @@ def parse_args(argv):
                         help="tau_ramp values")
     parser.add_argument("--seeds", type=int, nargs="+", default=[2231])
     parser.add_argument("--n", type=int, default=2000, help="grains per run")
-    parser.add_argument("--hold", type=float, default=1000.0, help="hold after the ramp")
+    parser.add_argument("--hold", type=float, help="hold after the ramp (default: the parameter "
+                        "set's gc_hold, 3000 for model 1 and 1000 for the others)")
     parser.add_argument("--dt", type=float, help="time step (default: the parameter set's gc_dt)")
     parser.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
                         help="further -var for in.settle (e.g. gc_Fc 0.02); repeatable")
@@ -347,7 +348,7 @@ def parse_args(argv):
         parser.error("--sbatch takes KEY=VALUE without leading dashes (e.g. time=04:00:00)")
     if args.restart_every < 0:
         parser.error("--restart-every must not be negative")
-    if (args.jobs < 1 or args.np < 1 or args.n < 2 or args.hold < 0
+    if (args.jobs < 1 or args.np < 1 or args.n < 2 or (args.hold is not None and args.hold < 0)
             or (args.dt is not None and args.dt <= 0)):
         parser.error("--jobs, --np, --n, --hold and --dt must be positive")
     if any(tau <= 0 for tau in args.tau):
