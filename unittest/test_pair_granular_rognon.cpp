@@ -536,6 +536,28 @@ TEST(Restart, UnknownCoefficientLayoutIsAnError)
       << message;
 }
 
+// a copy (written by rank 0) of a restart file of the current coefficient
+// layout 5 whose pair block claims the older layout 4 (the same bytes) or 3
+// (without the grow factor that layout 4 added)
+static void write_older_layout(const std::string &from, const std::string &to, int version)
+{
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (GcTest::comm_rank() == 0) {
+    std::ifstream in(from, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const int header[3] = {-5, 13, 4};
+    const auto where =
+        bytes.find(std::string(reinterpret_cast<const char *>(header), sizeof(header)));
+    ASSERT_NE(where, std::string::npos) << "no pair restart header in " << from;
+    const int claimed = -version;
+    bytes.replace(where, sizeof(int), std::string(reinterpret_cast<const char *>(&claimed), 4));
+    if (version < 4)
+      bytes.erase(where + 5 * sizeof(int), sizeof(double));    // after fncrit and history terms
+    std::ofstream(to, std::ios::binary) << bytes;
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+}
+
 // fncrit elastic comes back from a restart file (the Coulomb limit single()
 // reports); a file that claims an older layout cannot carry it
 TEST(Restart, FncritElasticIsKeptAndOlderLayoutsCannotCarryIt)
@@ -551,19 +573,7 @@ TEST(Restart, FncritElasticIsKeptAndOlderLayoutsCannotCarryIt)
                              "0.5\nrun 0 post no\nwrite_restart {}",
                              kn, fc, original.path));
   }
-  MPI_Barrier(MPI_COMM_WORLD);
-  if (GcTest::comm_rank() == 0) {
-    std::ifstream in(original.path, std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const int header[3] = {-5, 13, 4};
-    const auto where =
-        bytes.find(std::string(reinterpret_cast<const char *>(header), sizeof(header)));
-    ASSERT_NE(where, std::string::npos);
-    const int version4 = -4;
-    bytes.replace(where, sizeof(int), std::string(reinterpret_cast<const char *>(&version4), 4));
-    std::ofstream(old_file.path, std::ios::binary) << bytes;
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
+  write_older_layout(original.path, old_file.path, 4);
   {
     Lammps again(GcTest::one_rank());
     again.commands("read_restart " + original.path +
@@ -593,20 +603,7 @@ TEST(Restart, GrowIsKeptAndLayout3FilesAreStillRead)
     lmp.commands(setup + "run 0 post no\nwrite_restart " + original.path);
     cutoff = lmp->force->pair->cutforce;
   }
-  MPI_Barrier(MPI_COMM_WORLD);
-  if (GcTest::comm_rank() == 0) {
-    std::ifstream in(original.path, std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const int header[3] = {-5, 13, 4};
-    const auto where =
-        bytes.find(std::string(reinterpret_cast<const char *>(header), sizeof(header)));
-    ASSERT_NE(where, std::string::npos);
-    const int version3 = -3;
-    bytes.replace(where, sizeof(int), std::string(reinterpret_cast<const char *>(&version3), 4));
-    bytes.erase(where + 5 * sizeof(int), sizeof(double));    // after fncrit and history terms
-    std::ofstream(old_file.path, std::ios::binary) << bytes;
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
+  write_older_layout(original.path, old_file.path, 3);
   {
     Lammps again;
     again.commands("read_restart " + original.path + "\nrun 0 post no");
