@@ -23,8 +23,10 @@ log (pdamp, ptemp, drag) and computes
   second half (the settled state), and the range of phi over that second half.
 
 Rows are averaged over seeds (mean +- standard error) for each model,
-tau_ramp and set of grid values; table.tsv, table.rst and kinetics.png go to
-DIR.
+tau_ramp and set of grid values; an entry is settled when, over the second
+half of the hold, the pressure's rms deviation is at most SETTLED_P of P_targ
+and phi moves by at most SETTLED_PHI (the figure draws the others open: their
+phi does not count).  table.tsv, table.rst and kinetics.png go to DIR.
 """
 
 import argparse
@@ -45,11 +47,12 @@ import sweep  # noqa: E402
 
 MEAN_GRAIN_VOLUME = 39.0 * math.pi / 125.0    # 50:50 of diameters 1.0 and 1.4
 COLLAPSED = 0.2                                 # phi of the collapsed gas
+SETTLED_P, SETTLED_PHI = 0.1, 0.002             # settled: late in the hold
 BAROSTAT = re.compile(r"^fix\s+\S+\s+all\s+nph/sphere/ramp\s+iso\s+\S+\s+(\S+)\s+(\S+)(.*)$",
                       re.MULTILINE)
 COLUMNS = ("model", "tau_ramp", "grid", "pdamp", "ptemp", "drag", "W_per_V0", "t_c", "t_collapse",
            "seeds", "phi", "phi_se", "f_v", "N_dv", "N_structural", "largest", "P_dev", "P_dev_late",
-           "phi_swing")
+           "phi_swing", "settled")
 
 
 def barostat_settings(log_text):
@@ -126,6 +129,8 @@ def collect(folders):
         for name in ("t_collapse", "f_v", "N_dv", "N_structural", "largest", "P_dev",
                      "P_dev_late", "phi_swing"):
             entry[name] = float(np.mean([r[name] for r in runs]))
+        entry["settled"] = "yes" if all(r["P_dev_late"] <= SETTLED_P
+                                        and r["phi_swing"] <= SETTLED_PHI for r in runs) else "no"
         entries.append(entry)
     return entries
 
@@ -138,11 +143,11 @@ def write_tables(entries, out):
                                    for c in COLUMNS) + "\n")
     header = ("model", "tau_ramp", "grid", "W/V0", "t_c", "t_collapse", "seeds", "phi_settled",
               "f_v",
-              "N_dv", "P rms, hold", "P rms, late", "phi range, late")
+              "N_dv", "P rms, hold", "P rms, late", "phi range, late", "settled")
     lines = [(str(e["model"]), f"{e['tau_ramp']:g}", e["grid"], f"{e['W_per_V0']:.3g}",
               f"{e['t_c']:.3g}", f"{e['t_collapse']:.3g}", str(e["seeds"]), f"{e['phi']:.4f} +- {e['phi_se']:.4f}",
               f"{e['f_v']:.4f}", f"{e['N_dv']:.1f}", f"{e['P_dev']:.3f}",
-              f"{e['P_dev_late']:.3f}", f"{e['phi_swing']:.4f}") for e in entries]
+              f"{e['P_dev_late']:.3f}", f"{e['phi_swing']:.4f}", e["settled"]) for e in entries]
     widths = [max(len(h), *(len(line[k]) for line in lines)) for k, h in enumerate(header)]
     rule = "  ".join("=" * w for w in widths)
     text = [rule, "  ".join(h.ljust(w) for h, w in zip(header, widths)).rstrip(), rule]
@@ -158,9 +163,12 @@ def plot(entries, path):
         for grid in sorted({e["grid"] for e in ours}):
             line = sorted((e for e in ours if e["grid"] == grid), key=lambda e: e["tau_ramp"])
             for axis, x in ((axes[row][0], "tau_ramp"), (axes[row][1], "t_collapse")):
-                axis.errorbar([e[x] for e in line], [e["phi"] for e in line],
-                              [e["phi_se"] for e in line], marker="o", ms=4, capsize=2,
-                              label=grid)
+                drawn = axis.errorbar([e[x] for e in line], [e["phi"] for e in line],
+                                      [e["phi_se"] for e in line], marker="o", ms=4, capsize=2,
+                                      label=grid)
+                loose = [e for e in line if e["settled"] != "yes"]
+                axis.plot([e[x] for e in loose], [e["phi"] for e in loose], "o", ms=6,
+                          mfc="white", color=drawn.lines[0].get_color(), zorder=5)
         if model == 4:
             tau = np.geomspace(min(e["tau_ramp"] for e in ours),
                                max(e["tau_ramp"] for e in ours), 100)
@@ -172,7 +180,8 @@ def plot(entries, path):
         for axis in axes[row]:
             axis.set_xscale("log")
             axis.set_ylabel(f"phi_settled, model {model}")
-        axes[row][0].legend(fontsize="x-small")
+        axes[row][0].legend(fontsize="x-small", title="open: not settled",
+                            title_fontsize="x-small")
     figure.tight_layout()
     figure.savefig(path, dpi=110)
     plt.close(figure)

@@ -476,6 +476,7 @@ class SweepAndPlotsTest(unittest.TestCase):
         expected = 500 * (0.15 / 0.371 + 0.15 / 0.372)
         self.assertAlmostEqual(float(entry["t_collapse"]), expected, delta=0.1)
         self.assertEqual(float(entry["phi_swing"]), 0.0)
+        self.assertEqual(entry["settled"], "yes")
         self.assertGreater((out / "kinetics.png").stat().st_size, 5000)
         self.assertEqual(kinetics.barostat_settings(
             "fix b all nph/sphere/ramp iso 0 2e-3 7 ptemp 1e-5 drag 0.5 ramp 10\n"),
