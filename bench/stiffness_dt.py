@@ -105,12 +105,6 @@ def check(args):
     return status
 
 
-def run_folder(sweep_folder, row):
-    point = sweep.grid_folder({"gc_kscale": row["gc_kscale"], "gc_dtscale": row["gc_dtscale"]})
-    return sweep_folder / point / sweep.run_name(int(row["model"]), row["tau_ramp"],
-                                                 int(row["seed"]))
-
-
 def overlaps(folder):
     """(mean, largest) overlap of the settled packing of one run."""
     box, positions, diameters = gc_analysis.read_spheres(folder / "settle.data")
@@ -135,7 +129,7 @@ def summarise(out):
         found = list(by_seed.values())
         rows = [row for _, row in found]
         phi, phi_se = gc_analysis.mean_and_error(r["phi_settled"] for r in rows)
-        shapes = [overlaps(run_folder(folder, r)) for folder, r in found]
+        shapes = [overlaps(sweep.row_folder(folder, r)) for folder, r in found]
         wall = sum(r["wall_s"] for r in rows) / len(rows)
         dt = time_step(kscale, dtscale)
         entries.append({

@@ -87,18 +87,16 @@ def hold_stability(table, p_targ):
     return rms(hold), rms(late), float(np.ptp(table["phi"][late]))
 
 
-def run_entry(folder, row, grid_names):
+def run_entry(folder, row):
     """One run's numbers: its results row with the barostat's settings and stability."""
-    point = {name: row[name] for name in grid_names}
-    run = folder / sweep.grid_folder(point) / sweep.run_name(row["model"], row["tau_ramp"],
-                                                             row["seed"])
+    run = sweep.row_folder(folder, row)
     table = gc_analysis.read_table(run / "settle.dat")
     p_targ, pdamp, ptemp, drag = barostat_settings((run / "log.settle").read_text())
     n = int(row["n"])
     volume = n * MEAN_GRAIN_VOLUME / table["phi"][0]
     w_per_v0 = (n + 1) * ptemp * pdamp ** 2 / volume
     p_dev, p_dev_late, swing = hold_stability(table, p_targ)
-    return {**row, "grid": sweep.grid_folder(point) or "-", "pdamp": pdamp, "ptemp": ptemp,
+    return {**row, "grid": sweep.grid_folder(sweep.grid_point(row)) or "-", "pdamp": pdamp, "ptemp": ptemp,
             "drag": drag, "W_per_V0": w_per_v0,
             "t_c": (w_per_v0 * row["tau_ramp"] / p_targ) ** (1.0 / 3.0),
             "t_collapse": table.time_to(COLLAPSED),
@@ -109,13 +107,8 @@ def collect(folders):
     """Entries averaged over seeds, one per model, tau_ramp and grid point."""
     groups = {}
     for folder in folders:
-        rows = sweep.read_results(folder / "results.tsv")
-        if not rows:
-            continue
-        header = tuple(rows[0])
-        grid_names = header[:header.index("model")]
-        for row in rows:
-            run = run_entry(folder, row, grid_names)
+        for row in sweep.read_results(folder / "results.tsv"):
+            run = run_entry(folder, row)
             key = (int(run["model"]), run["tau_ramp"], str(folder), run["grid"])
             groups.setdefault(key, []).append(run)
     entries = []

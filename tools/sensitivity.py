@@ -129,10 +129,10 @@ def paired_change(rows, base_rows):
 
 
 def with_compression_time(rows, folder):
-    """Add 't_compress' to each row: when phi first reached COMPRESSED (nan if never)."""
+    """Add 't_compress' to each row of the sweep into folder: when phi first reached
+    COMPRESSED (nan if never)."""
     for row in rows:
-        run = sweep.run_name(int(row["model"]), row["tau_ramp"], int(row["seed"]))
-        table = gc_analysis.read_table(folder / run / "settle.dat")
+        table = gc_analysis.read_table(sweep.row_folder(folder, row) / "settle.dat")
         row["t_compress"] = table.time_to(COMPRESSED)
     return rows
 
@@ -147,10 +147,8 @@ def collect(folder):
         if not path.exists():
             continue
         for row in sweep.read_results(path):
-            value = sweep.canonical(row[knob])
-            point = folder / knob / sweep.grid_folder({knob: value})
-            results.setdefault(knob, {}).setdefault(value, []).extend(
-                with_compression_time([row], point))
+            results.setdefault(knob, {}).setdefault(sweep.canonical(row[knob]), []).extend(
+                with_compression_time([row], folder / knob))
     for knob, by_value in results.items():     # values in ascending order
         results[knob] = dict(sorted(by_value.items(), key=lambda item: sort_key(item[0])))
     return results, base

@@ -89,6 +89,18 @@ def identity_columns(columns):
     return (*columns[:columns.index("model")], "model", "tau_ramp", "seed")
 
 
+def grid_point(row):
+    """The grid values of a results.tsv row (its columns before model), as a Run has them."""
+    names = tuple(row)
+    return {name: row[name] for name in names[:names.index("model")]}
+
+
+def row_folder(out, row):
+    """The folder of the run a results.tsv row of the sweep into out describes."""
+    return out / grid_folder(grid_point(row)) / run_name(row["model"], row["tau_ramp"],
+                                                       row["seed"])
+
+
 def run_key(row, columns):
     """A row's (or a run's) identity: the canonical values of its identity columns."""
     return tuple(canonical(row[c]) for c in columns)
