@@ -818,8 +818,10 @@ void PairGranularRognon::read_restart_settings(FILE *fp)
       utils::sfread(FLERR, &fncrit_mode, sizeof(int), 1, fp, nullptr, error);
     } else
       fncrit_mode = first;
-    if (fncrit_mode != FNCRIT_NET && fncrit_mode != FNCRIT_SHIFTED &&
-        (fncrit_mode != FNCRIT_ELASTIC || -first < 5))
+    // fncrit elastic exists from layout 5 on
+    const bool known_fncrit = (fncrit_mode == FNCRIT_NET) || (fncrit_mode == FNCRIT_SHIFTED) ||
+        ((fncrit_mode == FNCRIT_ELASTIC) && (-first >= 5));
+    if (!known_fncrit)
       error->one(FLERR, "Pair granular/rognon: the restart file has an unknown fncrit value {}",
                  fncrit_mode);
     utils::sfread(FLERR, &restart_history_terms, sizeof(int), 1, fp, nullptr, error);
