@@ -43,6 +43,28 @@ endif()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(granularcohesiveplugin PRIVATE -fno-semantic-interposition)
 endif()
+
+# The contact loop evaluates touching pairs in SIMD blocks (contact_block.h)
+# for the instruction set of the build machine (native), or of a named
+# -march (x86-64-v3, x86-64-v4, armv8.2-a, ...); "scalar" builds for a
+# baseline CPU and evaluates one contact at a time.  Either way without
+# floating-point contraction, so that both paths and stock LAMMPS agree bit
+# for bit, and without errno or trapping semantics, which would keep the
+# compiler from vectorising square roots and the law's branches.
+set(GC_SIMD "native" CACHE STRING "Contact loop: native, an -march name, or scalar")
+add_library(gc_simd_flags INTERFACE)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(gc_simd_flags INTERFACE -ffp-contract=off -fno-math-errno
+    -fno-trapping-math)
+  if(NOT GC_SIMD STREQUAL "scalar")
+    target_compile_options(gc_simd_flags INTERFACE -march=${GC_SIMD})
+  endif()
+endif()
+if(GC_SIMD STREQUAL "scalar")
+  target_compile_definitions(gc_simd_flags INTERFACE GC_SCALAR_CONTACTS)
+endif()
+message(STATUS "GRANULAR_COHESIVE contact loop: GC_SIMD=${GC_SIMD}")
+target_link_libraries(granularcohesiveplugin PRIVATE gc_simd_flags)
 set_target_properties(granularcohesiveplugin PROPERTIES PREFIX "" SUFFIX ".so")
 if(CMAKE_SYSTEM_NAME STREQUAL Darwin)
   set_target_properties(granularcohesiveplugin PROPERTIES LINK_FLAGS "-Wl,-undefined,dynamic_lookup")

@@ -6,9 +6,10 @@ file from in.prepare_packing), each from the same state: read_data, small
 random velocities and spins, 100 warm-up steps, then the timed steps.  The
 variants are repeated in rounds (all variants once per round), so that a slow
 phase of the machine hits all of them alike.  The table gives medians over the
-rounds: the loop rate, the Pair time per step (slowest rank), the ratio of
-Pair times against the matching stock style, taken within each round, and the
-memory per atom (LAMMPS' estimate: atoms, neighbor lists, contact history).
+rounds: the loop rate, the Pair time per step (slowest rank), the ratios of
+Pair and loop times against the matching stock styles (and against the same
+variant with "simd no", one contact at a time), taken within each round, and
+the memory per atom (LAMMPS' estimate: atoms, neighbor lists, contact history).
 
     bench/pair_throughput.py build/bench/packing.32k.data --steps 1000 --np 1 --rounds 3
 """
@@ -23,34 +24,43 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 import lammps_runs  # noqa: E402
 
-# label, pair and fix commands, label of the stock style to compare with
-VARIANTS = [
+# label, pair and fix commands, labels of the stock styles to compare with
+STOCK = [
     ("stock gran/hertz/history", "pair_style gran/hertz/history 1000 NULL 200 NULL 0.5 1\n"
-     "pair_coeff * *", None),
+     "pair_coeff * *", ()),
     ("stock granular: hertz", "pair_style granular\n"
-     "pair_coeff * * hertz 1000 200 damping viscoelastic tangential linear_nohistory 0 0", None),
+     "pair_coeff * * hertz 1000 200 damping viscoelastic tangential linear_nohistory 0 0", ()),
     ("stock granular: + sliding", "pair_style granular\n"
      "pair_coeff * * hertz 1000 200 damping viscoelastic tangential linear_history 285.7 0.5 0.5",
-     None),
+     ()),
     ("stock granular: + rolling + twisting", "pair_style granular\n"
      "pair_coeff * * hertz 1000 200 damping viscoelastic tangential linear_history 285.7 0.5 0.5 "
-     "rolling sds 285.7 0.5 0.5 twisting marshall", None),
+     "rolling sds 285.7 0.5 0.5 twisting marshall", ()),
     ("stock granular: jkr + rolling + twisting", "pair_style granular\n"
      "pair_coeff * * jkr 1000 200 0.3 0.01 damping viscoelastic tangential linear_history "
-     "285.7 0.5 0.5 rolling sds 285.7 0.5 0.5 twisting marshall", None),
+     "285.7 0.5 0.5 rolling sds 285.7 0.5 0.5 twisting marshall", ()),
+]
+ROGNON = [
     ("rognon: hertz", "pair_style granular/rognon\npair_coeff * * kn 1000 damp 200",
-     "stock granular: hertz"),
+     ("stock granular: hertz",)),
     ("rognon: + sliding", "pair_style granular/rognon\n"
-     "pair_coeff * * kn 1000 damp 200 tangential 285.7 0.5 0.5", "stock granular: + sliding"),
+     "pair_coeff * * kn 1000 damp 200 tangential 285.7 0.5 0.5",
+     ("stock granular: + sliding", "stock gran/hertz/history")),
     ("rognon: + rolling + twisting", "pair_style granular/rognon\n"
      "pair_coeff * * kn 1000 damp 200 tangential 285.7 0.5 0.5\n"
      "fix roll all friction/rolling 285.7 0.5 0.5\nfix twist all friction/twisting marshall",
-     "stock granular: + rolling + twisting"),
+     ("stock granular: + rolling + twisting",)),
     ("rognon: + cohesion + rolling + twisting", "pair_style granular/rognon\n"
      "pair_coeff * * kn 1000 damp 200 cohesion 0.01 0.01 tangential 285.7 0.5 0.5\n"
      "fix roll all friction/rolling 285.7 0.5 0.5\nfix twist all friction/twisting marshall",
-     "stock granular: jkr + rolling + twisting"),
+     ("stock granular: jkr + rolling + twisting",)),
 ]
+# each also with touching pairs one at a time (simd no: the scalar path of the
+# contact loop), which the SIMD blocks are compared with
+SCALAR = [(label + ", simd no", pair.replace("granular/rognon", "granular/rognon simd no", 1),
+           references) for label, pair, references in ROGNON]
+VARIANTS = STOCK + [(label, pair, references + (label + ", simd no",))
+                    for label, pair, references in ROGNON] + SCALAR
 
 
 def make_input(data, steps, rounds, variants):
@@ -70,7 +80,7 @@ def chosen_variants(labels, with_references=True):
         raise SystemExit(f"unknown variants {sorted(unknown)}")
     wanted = set(labels)
     if with_references:
-        wanted |= {ref for label, _, ref in VARIANTS if label in labels and ref}
+        wanted |= {ref for label, _, refs in VARIANTS if label in labels for ref in refs}
     return [variant for variant in VARIANTS if variant[0] in wanted]
 
 
@@ -105,6 +115,11 @@ def pair_time(run):
     return run["timing"]["Pair"][2]
 
 
+def loop_time(run):
+    """loop seconds"""
+    return run["seconds"]
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("data")
@@ -130,21 +145,22 @@ def main():
 
     print(f"# {args.steps} steps, {args.np} rank(s), {args.rounds} rounds, "
           f"data {os.path.basename(args.data)}, medians over the rounds")
-    print(f"{'variant':42s} {'Matom-step/s':>12s} {'Pair us/step':>12s} {'Pair ratio':>10s} "
-          f"{'bytes/atom':>10s}")
-    for label, _, reference in variants:
+    print(f"{'variant':48s} {'Matom-step/s':>12s} {'Pair us/step':>12s} {'bytes/atom':>10s}  "
+          "time of the compared style / this one: Pair, loop")
+    for label, _, references in variants:
         runs = [results[(rnd, label)] for rnd in range(args.rounds)]
         rate = median([r["atoms"] * r["steps"] / r["seconds"] / 1e6 for r in runs])
         pair = median([pair_time(r) / r["steps"] * 1e6 for r in runs])
-        ratio = ""
-        if reference:
-            ratio = "{:.2f}x".format(median([
-                pair_time(results[(rnd, reference)]) / pair_time(results[(rnd, label)])
-                for rnd in range(args.rounds)
-            ]))
+        # ratios taken within each round, then the median
+        def ratio(reference, time):
+            return median([time(results[(rnd, reference)]) / time(results[(rnd, label)])
+                           for rnd in range(args.rounds)])
+
+        ratios = [f"{ratio(ref, pair_time):.2f}x, {ratio(ref, loop_time):.2f}x {ref}"
+                  for ref in references if ref in {v[0] for v in variants}]
         # LAMMPS' own estimate (atoms, neighbor lists, history), all ranks
         memory = median([r["mbytes"][1] * 1024**2 * r["procs"] / r["atoms"] for r in runs])
-        print(f"{label:42s} {rate:12.2f} {pair:12.1f} {ratio:>10s} {memory:10.0f}")
+        print(f"{label:48s} {rate:12.2f} {pair:12.1f} {memory:10.0f}  {'; '.join(ratios)}")
     return 0
 
 

@@ -39,7 +39,7 @@ set(GC_TEST_INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/inputs)
 # physics kernels, no LAMMPS involved
 add_executable(test_contact_kernels test_contact_kernels.cpp)
 target_include_directories(test_contact_kernels PRIVATE ${PROJECT_SOURCE_DIR}/src/GRANULAR_COHESIVE)
-target_link_libraries(test_contact_kernels PRIVATE GTest::gtest_main)
+target_link_libraries(test_contact_kernels PRIVATE GTest::gtest_main gc_simd_flags)
 add_test(NAME Kernels COMMAND test_contact_kernels)
 
 # styles driven through the LAMMPS C++ API; the plugin is auto-loaded

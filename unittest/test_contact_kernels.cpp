@@ -2,11 +2,14 @@
    GRANULAR_COHESIVE: the contact kernels on their own (no LAMMPS)
 ------------------------------------------------------------------------- */
 
+#include "contact_block.h"
 #include "contact_kernels.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <vector>
 
 using namespace LAMMPS_NS::GranularCohesive;
 
@@ -132,4 +135,137 @@ TEST(SpringDashpotSlider, ZeroStiffnessStaysFinite)
     EXPECT_TRUE(std::isfinite(force[d]));
   }
   EXPECT_NEAR(std::sqrt(dot3(force, force)), 0.1, 1e-15);
+}
+
+/* ----------------------------------------------------------------------
+   a block of contacts against contact_forces() one contact at a time:
+   every output and every updated spring equal bit for bit, for every
+   combination of terms, with springs below, at and above their limits,
+   fresh (zero) springs, laws without some terms, and both twisting models
+------------------------------------------------------------------------- */
+
+namespace {
+std::vector<ContactParam> block_test_laws()
+{
+  ContactParam base{};
+  base.kn = 3000.0;
+  base.eta_n0 = 10.4;
+  base.fc = 0.05;
+  base.range = 0.005;
+  base.kt = 594.3;
+  base.x_gt = 0.5;
+  base.mu_s = 0.5;
+  base.k_roll = 594.3;
+  base.gamma_roll = 0.5;
+  base.mu_roll = 0.5;
+  base.k_twist = 30.0;
+  base.gamma_twist = 0.2;
+  base.mu_twist = 0.3;
+  base.fn0_shift = base.fc;
+  base.cohesion = base.tangential = 1;
+  base.rolling = base.twisting = TERM_FIX;
+  base.twist_marshall = 1;
+
+  ContactParam sds = base, frictionless = base, no_rolling = base;
+  sds.twist_marshall = 0;
+  sds.fn0_shift = 0.0;
+  frictionless.tangential = 0;
+  frictionless.twisting = TERM_NONE;
+  no_rolling.rolling = TERM_NONE;
+  no_rolling.fn0_shift = 2.0 * base.fc;
+  return {base, sds, frictionless, no_rolling};
+}
+
+template <int COHESION, int SLIDING, int ROLLING, int TWISTING> void expect_block_is_scalar()
+{
+  constexpr int n = ContactBlock::SIZE - 3;    // a partly filled block
+  constexpr HistoryLayout layout = history_layout(SLIDING, ROLLING);
+  constexpr int record = history_size(SLIDING, ROLLING, TWISTING);
+  const auto laws = block_test_laws();
+  std::mt19937_64 rng(20261217 + 8 * COHESION + 4 * SLIDING + 2 * ROLLING + TWISTING);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  const double dt = 0.007;
+
+  for (const bool update : {true, false}) {
+    ContactBlock block;
+    std::vector<Contact> contacts(n);
+    for (int l = 0; l < n; l++) {
+      block.law[l] = l % static_cast<int>(laws.size());
+      block.radi[l] = 0.5 + 0.2 * std::fabs(uniform(rng));
+      block.radj[l] = (l % 7 == 3) ? 0.5 : 0.5 + 0.2 * std::fabs(uniform(rng));
+      block.meff[l] = 0.3 + 0.2 * std::fabs(uniform(rng));
+      double del[3], norm = 0.0;
+      for (double &d : del) {
+        d = uniform(rng);
+        norm += d * d;
+      }
+      // overlaps from 1e-6 to 3 % of the radius sum
+      const double r = (block.radi[l] + block.radj[l]) *
+          (1.0 - std::pow(10.0, -6.0 + 4.5 * std::fabs(uniform(rng))));
+      for (int d = 0; d < 3; d++) {
+        block.del[d][l] = del[d] * r / std::sqrt(norm);
+        block.vr[d][l] = 0.1 * uniform(rng);
+        block.wi[d][l] = 0.2 * uniform(rng);
+        block.wj[d][l] = (l % 5 == 0) ? 0.0 : 0.2 * uniform(rng);
+      }
+      block.rsq[l] = block.del[0][l] * block.del[0][l] + block.del[1][l] * block.del[1][l] +
+          block.del[2][l] * block.del[2][l];
+      // springs from nothing to far beyond the Coulomb limit
+      const double scale = (l % 4 == 1) ? 0.0
+                                        : std::pow(10.0, -6.0 + 5.0 * std::fabs(uniform(rng)));
+      for (int k = 0; k < 7; k++) block.history[k][l] = (k < record) ? scale * uniform(rng) : 0.0;
+    }
+    const ContactBlock input = block;
+    evaluate_block<COHESION, SLIDING, ROLLING, TWISTING>(block, n, laws.data(), dt, update);
+
+    int limits = 0;
+    for (int l = 0; l < n; l++) {
+      const ContactParam &p = laws[input.law[l]];
+      const double del[3] = {input.del[0][l], input.del[1][l], input.del[2][l]};
+      const double vr[3] = {input.vr[0][l], input.vr[1][l], input.vr[2][l]};
+      const double wi[3] = {input.wi[0][l], input.wi[1][l], input.wi[2][l]};
+      const double wj[3] = {input.wj[0][l], input.wj[1][l], input.wj[2][l]};
+      double history[7];
+      for (int k = 0; k < 7; k++) history[k] = input.history[k][l];
+      Contact c;
+      touching_geometry(del, std::sqrt(input.rsq[l]), input.radi[l], input.radj[l], input.meff[l],
+                        vr, c);
+      normal_force<COHESION>(p, c);
+      ContactForces out;
+      contact_forces<SLIDING, ROLLING, TWISTING>(p, c, input.radi[l], input.radj[l], wi, wj,
+                                                 history, layout, dt, update, out);
+      for (int d = 0; d < 3; d++) {
+        EXPECT_EQ(block.force[d][l], out.force[d]) << "lane " << l;
+        EXPECT_EQ(block.torque_i[d][l], out.torque_i[d]) << "lane " << l;
+        EXPECT_EQ(block.torque_j[d][l], out.torque_j[d]) << "lane " << l;
+      }
+      for (int k = 0; k < record; k++) EXPECT_EQ(block.history[k][l], history[k]) << "lane " << l;
+      EXPECT_EQ(block.a[l], c.a);
+      EXPECT_EQ(block.delta[l], c.delta);
+      EXPECT_EQ(block.rolling_limit[l] != 0, out.rolling_limit) << "lane " << l;
+      EXPECT_EQ(block.twisting_limit[l] != 0, out.twisting_limit) << "lane " << l;
+      limits += out.rolling_limit + out.twisting_limit;
+    }
+    // the random springs reach the limits in some lanes and not in others
+    if (ROLLING || TWISTING) {
+      EXPECT_GT(limits, 0);
+      EXPECT_LT(limits, n * (ROLLING + TWISTING));
+    }
+  }
+}
+}    // namespace
+
+TEST(ContactBlock, EveryLaneEqualsTheScalarLawBitForBit)
+{
+  expect_block_is_scalar<0, 0, 0, 0>();
+  expect_block_is_scalar<0, 1, 0, 0>();
+  expect_block_is_scalar<0, 1, 1, 0>();
+  expect_block_is_scalar<0, 1, 1, 1>();
+  expect_block_is_scalar<0, 0, 1, 1>();
+  expect_block_is_scalar<1, 0, 0, 0>();
+  expect_block_is_scalar<1, 1, 0, 0>();
+  expect_block_is_scalar<1, 1, 0, 1>();
+  expect_block_is_scalar<1, 0, 1, 0>();
+  expect_block_is_scalar<1, 0, 0, 1>();
+  expect_block_is_scalar<1, 1, 1, 1>();
 }

@@ -499,6 +499,53 @@ TEST(Restart, ContinuationMatchesTheUninterruptedRun)
 }
 
 /* ----------------------------------------------------------------------
+   touching pairs in SIMD blocks against one contact at a time: the same
+   operations in the same order, so the same trajectory bit for bit, with
+   every term, two contact laws, gaps, energies and reneighboring
+------------------------------------------------------------------------- */
+
+class ContactBlocks : public ::testing::TestWithParam<const char *> {};
+
+TEST_P(ContactBlocks, RunBitForBitAsOneContactAtATime)
+{
+  const std::string newton = GetParam();
+  auto run = [&](const char *simd) {
+    Lammps lmp;
+    lmp.commands(packing(newton));
+    lmp.commands(fmt::format("pair_style granular/rognon fncrit elastic simd {}\n"
+                             "pair_coeff 1 1 kn 1000 damp 200 cohesion 0.01 0.02 "
+                             "tangential 285.7 0.5 0.5 rolling 200 0.3 0.3 twisting marshall\n"
+                             "pair_coeff 2 2 kn 800 damp 150 cohesion 0.02 0.01 "
+                             "tangential 250 0.4 0.6 rolling 150 0.2 0.4 "
+                             "twisting sds 50 0.1 0.3\n"
+                             "pair_coeff 1 2 kn 900 damp 170 cohesion 0.015 0.015 "
+                             "tangential 270 0.45 0.55 rolling 170 0.25 0.35 "
+                             "twisting sds 40 0.1 0.25\n"
+                             "fix 1 all nve/sphere\n"
+                             "thermo_style custom step pe\n"
+                             "thermo 100\n"
+                             "neigh_modify every 1 delay 0 check yes\n"
+                             "run 1000 post no",
+                             simd));
+    std::vector<double> state = lmp.gather("x");
+    for (const char *name : {"v", "omega", "f", "torque"}) {
+      const auto values = lmp.gather(name);
+      state.insert(state.end(), values.begin(), values.end());
+    }
+    state.push_back(lmp.thermo("pe"));
+    EXPECT_GT(lmp->neighbor->ncalls, 1);
+    return state;
+  };
+  const auto blocks = run("yes"), single = run("no");
+  ASSERT_EQ(blocks.size(), single.size());
+  int differing = 0;
+  for (std::size_t k = 0; k < blocks.size(); k++) differing += (blocks[k] != single[k]) ? 1 : 0;
+  EXPECT_EQ(differing, 0) << "max relative difference " << max_relative_difference(single, blocks);
+}
+
+INSTANTIATE_TEST_SUITE_P(Newton, ContactBlocks, ::testing::Values("on", "off"));
+
+/* ----------------------------------------------------------------------
    bad input gets an error that names the offending word
 ------------------------------------------------------------------------- */
 
@@ -623,6 +670,8 @@ TEST(BadInput, ErrorsNameTheOffendingKeyword)
       {"pair_style granular/rognon fncrit maybe", "maybe"},
       {"pair_style granular/rognon grow 0.9", "grow must be a finite factor >= 1, got 0.9"},
       {"pair_style granular/rognon grow", "grow"},
+      {"pair_style granular/rognon simd", "simd"},
+      {"pair_style granular/rognon simd fast", "fast"},
       {"pair_coeff * * kn 1000", "damp"},
       {"pair_coeff * * damp 10", "kn"},
       {"pair_coeff * * kn -5 damp 10", "kn"},

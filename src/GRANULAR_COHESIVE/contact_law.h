@@ -80,6 +80,16 @@ namespace GranularCohesive {
     int rolling, twisting;
   };
 
+  constexpr HistoryLayout history_layout(bool sliding, bool rolling)
+  {
+    return {sliding ? 3 : 0, (sliding ? 3 : 0) + (rolling ? 3 : 0)};
+  }
+
+  constexpr int history_size(bool sliding, bool rolling, bool twisting)
+  {
+    return history_layout(sliding, rolling).twisting + (twisting ? 1 : 0);
+  }
+
   // forces and torques of one contact, and what single() reports of them
   struct ContactForces {
     double force[3];    // on i (on j: the opposite)
@@ -89,6 +99,24 @@ namespace GranularCohesive {
     double twisting;                       // twisting moment on i about n
     bool rolling_limit, twisting_limit;    // the term sits at its Coulomb limit
   };
+
+  /* ----------------------------------------------------------------------
+     geometry of a touching pair from del = x_i - x_j and r = |del| > 0,
+     the radii, the reduced mass and the relative velocity v_i - v_j
+  ------------------------------------------------------------------------- */
+
+  GC_INLINE void touching_geometry(const double *del, double r, double radi, double radj,
+                                   double meff, const double *vr, Contact &c)
+  {
+    const double rinv = 1.0 / r;
+    for (int d = 0; d < 3; d++) {
+      c.n[d] = del[d] * rinv;
+      c.vr[d] = vr[d];
+    }
+    c.delta = radi + radj - r;
+    c.reff = radi * radj / (radi + radj);
+    c.meff = meff;
+  }
 
   /* ----------------------------------------------------------------------
      the normal force F_ne + F_damp of a touching pair

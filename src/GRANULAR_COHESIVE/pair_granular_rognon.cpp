@@ -12,6 +12,7 @@
 #include "atom.h"
 #include "citeme.h"
 #include "comm.h"
+#include "contact_block.h"
 #include "contact_law.h"
 #include "contact_param.h"
 #include "error.h"
@@ -68,6 +69,15 @@ static constexpr double STEPS_PER_CONTACT = 10.0;
 static constexpr double MAX_OVERLAP_RATIO = 0.5;
 static constexpr double BIG = std::numeric_limits<double>::max();
 
+// touching pairs in SIMD blocks unless the build is for a baseline CPU (GC_SIMD=scalar)
+#if defined(GC_SCALAR_CONTACTS)
+static constexpr int DEFAULT_CONTACT_BLOCKS = 0;
+#else
+static constexpr int DEFAULT_CONTACT_BLOCKS = 1;
+#endif
+// interacting pairs queued for a block at most (a block flushes when full)
+static constexpr int BLOCK_QUEUE = 4 * ContactBlock::SIZE;
+
 /* ---------------------------------------------------------------------- */
 
 PairGranularRognon::PairGranularRognon(LAMMPS *lmp) :
@@ -88,6 +98,9 @@ PairGranularRognon::PairGranularRognon(LAMMPS *lmp) :
   neighprev = 0;
 
   fncrit_mode = FNCRIT_NET;
+  contact_blocks = DEFAULT_CONTACT_BLOCKS;
+  contact_block = std::make_unique<ContactBlock>();
+  block_queue.resize(BLOCK_QUEUE);
   dt = update->dt;
   freeze_group_bit = 0;
   any_cohesion = any_range = any_tangential = 0;
@@ -154,6 +167,7 @@ void PairGranularRognon::settings(int narg, char **arg)
 {
   fncrit_mode = FNCRIT_NET;
   radius_growth = 1.0;
+  contact_blocks = DEFAULT_CONTACT_BLOCKS;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "fncrit") == 0) {
@@ -168,8 +182,19 @@ void PairGranularRognon::settings(int narg, char **arg)
         error->all(FLERR, "Pair_style granular/rognon grow must be a finite factor >= 1, got {}",
                    arg[iarg + 1]);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "simd") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style granular/rognon simd", error);
+      contact_blocks = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
     } else
       error->all(FLERR, "Unknown pair_style granular/rognon keyword {}", arg[iarg]);
+  }
+  if (comm->me == 0) {
+    if (contact_blocks)
+      utils::logmesg(lmp, "Pair granular/rognon: touching pairs in SIMD blocks of {} ({})\n",
+                     ContactBlock::SIZE, contact_block_isa());
+    else
+      utils::logmesg(lmp, "Pair granular/rognon: touching pairs one at a time (simd no)\n");
   }
 }
 
@@ -401,9 +426,9 @@ void PairGranularRognon::setup_history()
                describe(history_terms), describe(terms));
 
   history_terms = terms;
-  layout.rolling = (terms & HISTORY_SLIDING) ? 3 : 0;
-  layout.twisting = layout.rolling + ((terms & HISTORY_ROLLING) ? 3 : 0);
-  size_history = layout.twisting + ((terms & HISTORY_TWISTING) ? 1 : 0);
+  const bool sliding = terms & HISTORY_SLIDING, rolling = terms & HISTORY_ROLLING;
+  layout = history_layout(sliding, rolling);
+  size_history = history_size(sliding, rolling, terms & HISTORY_TWISTING);
   use_history = (size_history > 0) ? 1 : 0;
 
   // rolling and twisting springs are the same seen from either grain
@@ -600,18 +625,16 @@ GC_INLINE void PairGranularRognon::touching_contact(int i, int j, const Param &p
                                                     Contact &c) const
 {
   const double r = sqrt(rsq);
-  if (r == 0.0)
-    error->one(FLERR, "Pair granular/rognon: atoms {} and {} have coincident centres", atom->tag[i],
-               atom->tag[j]);
-  const double rinv = 1.0 / r;
-  for (int d = 0; d < 3; d++) {
-    c.n[d] = del[d] * rinv;
-    c.vr[d] = vi[d] - vj[d];
-  }
-  c.delta = radi + radj - r;
-  c.reff = radi * radj / (radi + radj);
-  c.meff = meff;
+  if (r == 0.0) coincident_centres(i, j);
+  const double vr[3] = {vi[0] - vj[0], vi[1] - vj[1], vi[2] - vj[2]};
+  touching_geometry(del, r, radi, radj, meff, vr, c);
   normal_force<COHESION>(p, c);
+}
+
+void PairGranularRognon::coincident_centres(int i, int j) const
+{
+  error->one(FLERR, "Pair granular/rognon: atoms {} and {} have coincident centres", atom->tag[i],
+             atom->tag[j]);
 }
 
 /* ----------------------------------------------------------------------
@@ -620,18 +643,23 @@ GC_INLINE void PairGranularRognon::touching_contact(int i, int j, const Param &p
    Two passes over the neighbors of each atom: the first, without branches,
    lists those that touch it or are within cohesion range and clears the
    springs of contacts that have opened; the second evaluates the listed
-   pairs in neighbor-list order (forces are added in the same order as in
-   one pass).  In a packing touching and non-touching neighbors alternate at
+   pairs.  In a packing touching and non-touching neighbors alternate at
    random, so a single pass mispredicts the touching test about once per
-   neighbor.  Everything the loop reads of the pair style and of atom I is
-   copied to locals first: members and atom->... would be reloaded after
-   every store, since the compiler must assume they alias the force arrays.
+   neighbor.  With contact blocks (the default build) the second pass
+   gathers touching pairs into a ContactBlock, evaluated in SIMD when it is
+   full or the loop ends; forces, torques and springs are then applied in
+   neighbor-list order, so every sum is formed in the same order as one
+   contact at a time.  Everything the loop reads of the pair style and of
+   atom I is copied to locals first: members and atom->... would be
+   reloaded after every store, since the compiler must assume they alias
+   the force arrays.
 ------------------------------------------------------------------------- */
 
 template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG>
 void PairGranularRognon::eval()
 {
   constexpr bool HISTORY = SLIDING || ROLLING || TWISTING;
+  constexpr int RECORD = history_size(SLIDING, ROLLING, TWISTING);
 
   double **x = atom->x;
   double **v = atom->v;
@@ -647,10 +675,11 @@ void PairGranularRognon::eval()
   const int freeze_bit = freeze_group_bit;
   const double *special_lj = force->special_lj;
   const bool history_update = (update->setupflag == 0);
-  const int record = size_history;
   const HistoryLayout springs = layout;
   const double timestep = dt;
   int *_noalias const listed = interacting.data();
+  const Param *const laws = param[0];
+  const bool blocks = contact_blocks;
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -662,6 +691,81 @@ void PairGranularRognon::eval()
   double nroll = 0.0, nroll_limit = 0.0, ntwist = 0.0, ntwist_limit = 0.0;
 
   double evdwl = 0.0;
+
+  // cohesion across the gap of I and J
+  auto add_gap_pair = [&](int i, int j, const Param &p, const double *del, double rsq) {
+    const bool to_j = newton_pair || (j < nlocal);
+    const double r = sqrt(rsq);
+    const double delta = radius[i] + radius[j] - r;
+    const double fscale = rognon_gap_force(p.fc, p.range, delta) / r;
+    const double fx = del[0] * fscale, fy = del[1] * fscale, fz = del[2] * fscale;
+    add_pair_force(f, i, j, fx, fy, fz, to_j);
+    if (EVFLAG) {
+      if (eflag_either) evdwl = rognon_gap_energy(p.fc, p.range, delta);
+      ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, del[0], del[1], del[2]);
+    }
+  };
+
+  // forces and torques of a touching pair with contact radius a and overlap delta
+  auto add_touching_pair = [&](int i, int j, const Param &p, const double *del,
+                               const ContactForces &out, double a, double delta) {
+    const bool to_j = newton_pair || (j < nlocal);
+    const double fx = out.force[0], fy = out.force[1], fz = out.force[2];
+    if (HISTORY) {
+      for (int d = 0; d < 3; d++) torque[i][d] += out.torque_i[d];
+      if (to_j)
+        for (int d = 0; d < 3; d++) torque[j][d] += out.torque_j[d];
+      // a contact with a ghost is seen by both owners: each counts half
+      const double weight = to_j ? 1.0 : 0.5;
+      if (ROLLING && p.rolling) {
+        nroll += weight;
+        if (out.rolling_limit) nroll_limit += weight;
+      }
+      if (TWISTING && p.twisting) {
+        ntwist += weight;
+        if (out.twisting_limit) ntwist_limit += weight;
+      }
+    }
+
+    add_pair_force(f, i, j, fx, fy, fz, to_j);
+
+    if (EVFLAG) {
+      if (eflag_either)
+        evdwl = COHESION ? rognon_contact_energy(p.kn, a, delta, p.fc, p.range)
+                         : 0.4 * p.kn * a * delta * delta;
+      ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, del[0], del[1], del[2]);
+    }
+  };
+
+  // the queued pairs: the block's touching ones in SIMD, then every pair in list order
+  ContactBlock &block = *contact_block;
+  BlockEntry *const queue = block_queue.data();
+  const int queue_capacity = static_cast<int>(block_queue.size());
+  int nlanes = 0, nqueued = 0;
+  auto flush_block = [&]() {
+    evaluate_block<COHESION, SLIDING, ROLLING, TWISTING>(block, nlanes, laws, timestep,
+                                                         history_update);
+    for (int q = 0; q < nqueued; q++) {
+      const int i = queue[q].i, j = queue[q].j, l = queue[q].lane;
+      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const Param &p = param[type[i]][type[j]];
+      if (l < 0) {
+        add_gap_pair(i, j, p, del, del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
+        continue;
+      }
+      for (int k = 0; k < RECORD; k++) queue[q].history[k] = block.history[k][l];
+      ContactForces out;
+      for (int d = 0; d < 3; d++) {
+        out.force[d] = block.force[d][l];
+        out.torque_i[d] = block.torque_i[d][l];
+        out.torque_j[d] = block.torque_j[d][l];
+      }
+      out.rolling_limit = block.rolling_limit[l];
+      out.twisting_limit = block.twisting_limit[l];
+      add_touching_pair(i, j, p, del, out, block.a[l], block.delta[l]);
+    }
+    nlanes = nqueued = 0;
+  };
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -694,8 +798,8 @@ void PairGranularRognon::eval()
       // friction springs are gone when a contact opens (rare: worth a branch)
       if (HISTORY && (touch[jj] & !touching)) {
         touch[jj] = 0;
-        double *history = &allhistory[record * jj];
-        for (int k = 0; k < record; k++) history[k] = 0.0;
+        double *history = &allhistory[RECORD * jj];
+        for (int k = 0; k < RECORD; k++) history[k] = 0.0;
       }
     }
 
@@ -711,61 +815,50 @@ void PairGranularRognon::eval()
       const double radj = radius[j];
       const double radsum = radi + radj;
       const Param &p = parami[type[j]];
-      const bool to_j = newton_pair || (j < nlocal);
+      const double meff = reduced_mass(mi, rmass[j], maski, mask[j], freeze_bit);
+      double *history = HISTORY ? &allhistory[RECORD * jj] : nullptr;
+      const bool gap = COHESION && (rsq >= radsum * radsum);
+      if (HISTORY && !gap) touch[jj] = 1;
 
-      if (COHESION && (rsq >= radsum * radsum)) {
-        // cohesion across the gap
-        const double r = sqrt(rsq);
-        const double delta = radsum - r;
-        const double fscale = rognon_gap_force(p.fc, p.range, delta) / r;
-        const double fx = del[0] * fscale, fy = del[1] * fscale, fz = del[2] * fscale;
-        add_pair_force(f, i, j, fx, fy, fz, to_j);
-        if (EVFLAG) {
-          if (eflag_either) evdwl = rognon_gap_energy(p.fc, p.range, delta);
-          ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, del[0], del[1], del[2]);
+      if (!blocks) {
+        if (gap) {
+          add_gap_pair(i, j, p, del, rsq);
+          continue;
         }
+        Contact c;
+        touching_contact<COHESION>(i, j, p, del, rsq, radi, radj, meff, vi, v[j], c);
+        ContactForces out;
+        contact_forces<SLIDING, ROLLING, TWISTING>(p, c, radi, radj, omega[i], omega[j], history,
+                                                   springs, timestep, history_update, out);
+        add_touching_pair(i, j, p, del, out, c.a, c.delta);
         continue;
       }
 
-      Contact c;
-      touching_contact<COHESION>(i, j, p, del, rsq, radi, radj,
-                                 reduced_mass(mi, rmass[j], maski, mask[j], freeze_bit), vi, v[j],
-                                 c);
-      double *history = nullptr;
-      if (HISTORY) {
-        touch[jj] = 1;
-        history = &allhistory[record * jj];
-      }
-      ContactForces out;
-      contact_forces<SLIDING, ROLLING, TWISTING>(p, c, radi, radj, omega[i], omega[j], history,
-                                                 springs, timestep, history_update, out);
-      const double fx = out.force[0], fy = out.force[1], fz = out.force[2];
-      if (HISTORY) {
-        for (int d = 0; d < 3; d++) torque[i][d] += out.torque_i[d];
-        if (to_j)
-          for (int d = 0; d < 3; d++) torque[j][d] += out.torque_j[d];
-        // a contact with a ghost is seen by both owners: each counts half
-        const double weight = to_j ? 1.0 : 0.5;
-        if (ROLLING && p.rolling) {
-          nroll += weight;
-          if (out.rolling_limit) nroll_limit += weight;
+      BlockEntry &entry = queue[nqueued++];
+      entry.i = i;
+      entry.j = j;
+      entry.lane = gap ? -1 : nlanes;
+      if (!gap) {
+        if (rsq == 0.0) coincident_centres(i, j);
+        const int l = nlanes++;
+        entry.history = history;
+        block.law[l] = static_cast<int>(&p - laws);
+        block.rsq[l] = rsq;
+        block.radi[l] = radi;
+        block.radj[l] = radj;
+        block.meff[l] = meff;
+        for (int d = 0; d < 3; d++) {
+          block.del[d][l] = del[d];
+          block.vr[d][l] = vi[d] - v[j][d];
+          block.wi[d][l] = omega[i][d];
+          block.wj[d][l] = omega[j][d];
         }
-        if (TWISTING && p.twisting) {
-          ntwist += weight;
-          if (out.twisting_limit) ntwist_limit += weight;
-        }
+        for (int k = 0; k < RECORD; k++) block.history[k][l] = history[k];
       }
-
-      add_pair_force(f, i, j, fx, fy, fz, to_j);
-
-      if (EVFLAG) {
-        if (eflag_either)
-          evdwl = COHESION ? rognon_contact_energy(p.kn, c.a, c.delta, p.fc, p.range)
-                           : 0.4 * p.kn * c.a * c.delta * c.delta;
-        ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, del[0], del[1], del[2]);
-      }
+      if ((nlanes == ContactBlock::SIZE) || (nqueued == queue_capacity)) flush_block();
     }
   }
+  if (nqueued) flush_block();
 
   if (fix_rolling) fix_rolling->set_tally(nroll, nroll_limit);
   if (fix_twisting) fix_twisting->set_tally(ntwist, ntwist_limit);
@@ -1047,5 +1140,6 @@ double PairGranularRognon::memory_usage()
 {
   const int n = atom->ntypes + 1;
   return (double) n * n * (sizeof(Param) + sizeof(int) + sizeof(double)) +
-      (double) interacting.capacity() * sizeof(int);
+      (double) interacting.capacity() * sizeof(int) + sizeof(ContactBlock) +
+      (double) block_queue.capacity() * sizeof(BlockEntry);
 }

@@ -15,10 +15,14 @@ PairStyle(granular/rognon,PairGranularRognon);
 #include "pair.h"
 
 #include <array>
+#include <memory>
 #include <utility>
 #include <vector>
 
 namespace LAMMPS_NS {
+namespace GranularCohesive {
+  struct ContactBlock;
+}
 
 class PairGranularRognon : public Pair {
  public:
@@ -84,6 +88,17 @@ class PairGranularRognon : public Pair {
   // into its neighbor list, found in a first pass without branches
   std::vector<int> interacting;
 
+  // touching pairs evaluated in SIMD blocks (pair_style keyword simd): the
+  // block, and the interacting pairs queued for it in neighbor-list order
+  // (lane -1: cohesion across a gap)
+  int contact_blocks;
+  std::unique_ptr<GranularCohesive::ContactBlock> contact_block;
+  struct BlockEntry {
+    int i, j, lane;
+    double *history;    // the contact record the lane updates
+  };
+  std::vector<BlockEntry> block_queue;
+
   void allocate();
   void mix_param(int, int);
   void update_pair_flags();
@@ -106,6 +121,7 @@ class PairGranularRognon : public Pair {
   inline void touching_contact(int i, int j, const Param &p, const double *del, double rsq,
                                double radi, double radj, double meff, const double *vi,
                                const double *vj, GranularCohesive::Contact &c) const;
+  void coincident_centres(int, int) const;
   int find_neighbor_index(int, int);
 };
 
