@@ -20,6 +20,7 @@
 #include <iterator>
 #include <map>
 #include <string>
+#include <tuple>
 #include <vector>
 
 using GcTest::Lammps;
@@ -504,29 +505,35 @@ TEST(Restart, ContinuationMatchesTheUninterruptedRun)
    every term, two contact laws, gaps, energies and reneighboring
 ------------------------------------------------------------------------- */
 
-class ContactBlocks : public ::testing::TestWithParam<const char *> {};
+// three contact laws (blocks mixing them), and one law for all pairs
+static const char THREE_LAWS[] = "pair_coeff 1 1 kn 1000 damp 200 cohesion 0.01 0.02 "
+                                 "tangential 285.7 0.5 0.5 rolling 200 0.3 0.3 twisting marshall\n"
+                                 "pair_coeff 2 2 kn 800 damp 150 cohesion 0.02 0.01 "
+                                 "tangential 250 0.4 0.6 rolling 150 0.2 0.4 "
+                                 "twisting sds 50 0.1 0.3\n"
+                                 "pair_coeff 1 2 kn 900 damp 170 cohesion 0.015 0.015 "
+                                 "tangential 270 0.45 0.55 rolling 170 0.25 0.35 "
+                                 "twisting sds 40 0.1 0.25\n";
+static const char ONE_LAW[] = "pair_coeff * * kn 1000 damp 200 cohesion 0.01 0.02 "
+                              "tangential 285.7 0.5 0.5\n"
+                              "fix roll all friction/rolling 200 0.3 0.3\n"
+                              "fix twist all friction/twisting marshall\n";
+
+class ContactBlocks : public ::testing::TestWithParam<std::tuple<const char *, const char *>> {};
 
 TEST_P(ContactBlocks, RunBitForBitAsOneContactAtATime)
 {
-  const std::string newton = GetParam();
+  const std::string newton = std::get<0>(GetParam()), laws = std::get<1>(GetParam());
   auto run = [&](const char *simd) {
     Lammps lmp;
     lmp.commands(packing(newton));
-    lmp.commands(fmt::format("pair_style granular/rognon fncrit elastic simd {}\n"
-                             "pair_coeff 1 1 kn 1000 damp 200 cohesion 0.01 0.02 "
-                             "tangential 285.7 0.5 0.5 rolling 200 0.3 0.3 twisting marshall\n"
-                             "pair_coeff 2 2 kn 800 damp 150 cohesion 0.02 0.01 "
-                             "tangential 250 0.4 0.6 rolling 150 0.2 0.4 "
-                             "twisting sds 50 0.1 0.3\n"
-                             "pair_coeff 1 2 kn 900 damp 170 cohesion 0.015 0.015 "
-                             "tangential 270 0.45 0.55 rolling 170 0.25 0.35 "
-                             "twisting sds 40 0.1 0.25\n"
+    lmp.commands(fmt::format("pair_style granular/rognon fncrit elastic simd {}\n{}"
                              "fix 1 all nve/sphere\n"
                              "thermo_style custom step pe\n"
                              "thermo 100\n"
                              "neigh_modify every 1 delay 0 check yes\n"
                              "run 1000 post no",
-                             simd));
+                             simd, laws));
     std::vector<double> state = lmp.gather("x");
     for (const char *name : {"v", "omega", "f", "torque"}) {
       const auto values = lmp.gather(name);
@@ -543,7 +550,9 @@ TEST_P(ContactBlocks, RunBitForBitAsOneContactAtATime)
   EXPECT_EQ(differing, 0) << "max relative difference " << max_relative_difference(single, blocks);
 }
 
-INSTANTIATE_TEST_SUITE_P(Newton, ContactBlocks, ::testing::Values("on", "off"));
+INSTANTIATE_TEST_SUITE_P(NewtonAndLaws, ContactBlocks,
+                         ::testing::Combine(::testing::Values("on", "off"),
+                                            ::testing::Values(THREE_LAWS, ONE_LAW)));
 
 /* ----------------------------------------------------------------------
    bad input gets an error that names the offending word

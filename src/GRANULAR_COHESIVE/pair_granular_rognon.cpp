@@ -587,16 +587,16 @@ void PairGranularRognon::compute(int eflag, int vflag)
    force on I, its reaction on J unless J is a ghost whose owner adds it
 ------------------------------------------------------------------------- */
 
-static GC_INLINE void add_pair_force(double **f, int i, int j, double fx, double fy, double fz,
+static GC_INLINE void add_pair_force(double *f, int i, int j, double fx, double fy, double fz,
                                      bool to_j)
 {
-  f[i][0] += fx;
-  f[i][1] += fy;
-  f[i][2] += fz;
+  f[3 * i] += fx;
+  f[3 * i + 1] += fy;
+  f[3 * i + 2] += fz;
   if (to_j) {
-    f[j][0] -= fx;
-    f[j][1] -= fy;
-    f[j][2] -= fz;
+    f[3 * j] -= fx;
+    f[3 * j + 1] -= fy;
+    f[3 * j + 2] -= fz;
   }
 }
 
@@ -661,11 +661,15 @@ void PairGranularRognon::eval()
   constexpr bool HISTORY = SLIDING || ROLLING || TWISTING;
   constexpr int RECORD = history_size(SLIDING, ROLLING, TWISTING);
 
-  double **x = atom->x;
-  double **v = atom->v;
-  double **omega = atom->omega;
-  double **f = atom->f;
-  double **torque = atom->torque;
+  // per-atom vectors as flat arrays: one load less per access than x[j][d]
+  auto flat = [](double **array) {
+    return array ? array[0] : nullptr;
+  };
+  const double *_noalias const x = flat(atom->x);
+  const double *_noalias const v = flat(atom->v);
+  const double *_noalias const omega = flat(atom->omega);
+  double *_noalias const f = flat(atom->f);
+  double *_noalias const torque = flat(atom->torque);
   const double *_noalias const radius = atom->radius;
   const double *_noalias const rmass = atom->rmass;
   const int *_noalias const type = atom->type;
@@ -712,9 +716,9 @@ void PairGranularRognon::eval()
     const bool to_j = newton_pair || (j < nlocal);
     const double fx = out.force[0], fy = out.force[1], fz = out.force[2];
     if (HISTORY) {
-      for (int d = 0; d < 3; d++) torque[i][d] += out.torque_i[d];
+      for (int d = 0; d < 3; d++) torque[3 * i + d] += out.torque_i[d];
       if (to_j)
-        for (int d = 0; d < 3; d++) torque[j][d] += out.torque_j[d];
+        for (int d = 0; d < 3; d++) torque[3 * j + d] += out.torque_j[d];
       // a contact with a ghost is seen by both owners: each counts half
       const double weight = to_j ? 1.0 : 0.5;
       if (ROLLING && p.rolling) {
@@ -746,31 +750,33 @@ void PairGranularRognon::eval()
     evaluate_block<COHESION, SLIDING, ROLLING, TWISTING>(block, nlanes, laws, timestep,
                                                          history_update);
     for (int q = 0; q < nqueued; q++) {
-      const int i = queue[q].i, j = queue[q].j, l = queue[q].lane;
-      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-      const Param &p = param[type[i]][type[j]];
+      const BlockEntry &entry = queue[q];
+      const int l = entry.lane;
       if (l < 0) {
-        add_gap_pair(i, j, p, del, del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
+        add_gap_pair(entry.i, entry.j, laws[entry.law], entry.del, entry.rsq);
         continue;
       }
-      for (int k = 0; k < RECORD; k++) queue[q].history[k] = block.history[k][l];
+      for (int k = 0; k < RECORD; k++) entry.history[k] = block.history[k][l];
       ContactForces out;
+      double del[3];
       for (int d = 0; d < 3; d++) {
+        del[d] = block.del[d][l];
         out.force[d] = block.force[d][l];
         out.torque_i[d] = block.torque_i[d][l];
         out.torque_j[d] = block.torque_j[d][l];
       }
       out.rolling_limit = block.rolling_limit[l];
       out.twisting_limit = block.twisting_limit[l];
-      add_touching_pair(i, j, p, del, out, block.a[l], block.delta[l]);
+      add_touching_pair(entry.i, entry.j, laws[block.law[l]], del, out, block.a[l], block.delta[l]);
     }
     nlanes = nqueued = 0;
   };
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const double xi[3] = {x[i][0], x[i][1], x[i][2]};
-    const double vi[3] = {v[i][0], v[i][1], v[i][2]};
+    const double xi[3] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
+    const double vi[3] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+    const double *wi = &omega[3 * i];
     const double radi = radius[i], mi = rmass[i];
     const int maski = mask[i];
     const Param *parami = param[type[i]];
@@ -783,8 +789,8 @@ void PairGranularRognon::eval()
     int nlisted = 0;
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xi[0] - x[j][0], dely = xi[1] - x[j][1];
-      const double delz = xi[2] - x[j][2];
+      const double delx = xi[0] - x[3 * j], dely = xi[1] - x[3 * j + 1];
+      const double delz = xi[2] - x[3 * j + 2];
       const double rsq = delx * delx + dely * dely + delz * delz;
       const double radsum = radi + radius[j];
       const bool touching = rsq < radsum * radsum;
@@ -810,14 +816,13 @@ void PairGranularRognon::eval()
       if (special_lj[sbmask(j)] == 0.0) continue;
       j &= NEIGHMASK;
 
-      const double del[3] = {xi[0] - x[j][0], xi[1] - x[j][1], xi[2] - x[j][2]};
+      const double del[3] = {xi[0] - x[3 * j], xi[1] - x[3 * j + 1], xi[2] - x[3 * j + 2]};
       const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
       const double radj = radius[j];
       const double radsum = radi + radj;
       const Param &p = parami[type[j]];
-      const double meff = reduced_mass(mi, rmass[j], maski, mask[j], freeze_bit);
-      double *history = HISTORY ? &allhistory[RECORD * jj] : nullptr;
       const bool gap = COHESION && (rsq >= radsum * radsum);
+      double *history = HISTORY ? &allhistory[RECORD * jj] : nullptr;
       if (HISTORY && !gap) touch[jj] = 1;
 
       if (!blocks) {
@@ -826,9 +831,11 @@ void PairGranularRognon::eval()
           continue;
         }
         Contact c;
-        touching_contact<COHESION>(i, j, p, del, rsq, radi, radj, meff, vi, v[j], c);
+        touching_contact<COHESION>(i, j, p, del, rsq, radi, radj,
+                                   reduced_mass(mi, rmass[j], maski, mask[j], freeze_bit), vi,
+                                   &v[3 * j], c);
         ContactForces out;
-        contact_forces<SLIDING, ROLLING, TWISTING>(p, c, radi, radj, omega[i], omega[j], history,
+        contact_forces<SLIDING, ROLLING, TWISTING>(p, c, radi, radj, wi, &omega[3 * j], history,
                                                    springs, timestep, history_update, out);
         add_touching_pair(i, j, p, del, out, c.a, c.delta);
         continue;
@@ -837,21 +844,26 @@ void PairGranularRognon::eval()
       BlockEntry &entry = queue[nqueued++];
       entry.i = i;
       entry.j = j;
-      entry.lane = gap ? -1 : nlanes;
-      if (!gap) {
+      if (gap) {
+        entry.lane = -1;
+        entry.law = static_cast<int>(&p - laws);
+        for (int d = 0; d < 3; d++) entry.del[d] = del[d];
+        entry.rsq = rsq;
+      } else {
         if (rsq == 0.0) coincident_centres(i, j);
         const int l = nlanes++;
+        entry.lane = l;
         entry.history = history;
         block.law[l] = static_cast<int>(&p - laws);
         block.rsq[l] = rsq;
         block.radi[l] = radi;
         block.radj[l] = radj;
-        block.meff[l] = meff;
+        block.meff[l] = reduced_mass(mi, rmass[j], maski, mask[j], freeze_bit);
         for (int d = 0; d < 3; d++) {
           block.del[d][l] = del[d];
-          block.vr[d][l] = vi[d] - v[j][d];
-          block.wi[d][l] = omega[i][d];
-          block.wj[d][l] = omega[j][d];
+          block.vr[d][l] = vi[d] - v[3 * j + d];
+          block.wi[d][l] = wi[d];
+          block.wj[d][l] = omega[3 * j + d];
         }
         for (int k = 0; k < RECORD; k++) block.history[k][l] = history[k];
       }

@@ -95,7 +95,9 @@ class PairGranularRognon : public Pair {
   std::unique_ptr<GranularCohesive::ContactBlock> contact_block;
   struct BlockEntry {
     int i, j, lane;
-    double *history;    // the contact record the lane updates
+    int law;               // a gap's contact law (index into param[0])
+    double *history;       // a lane's contact record
+    double del[3], rsq;    // a gap's separation
   };
   std::vector<BlockEntry> block_queue;
 
