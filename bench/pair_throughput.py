@@ -71,8 +71,11 @@ def make_input(data, steps, rounds, variants):
     return "\n".join(lines) + "\n"
 
 
-def chosen_variants(labels, with_references=True):
-    """the variants named (all if none), with the stock styles they are compared with"""
+def chosen_variants(labels, with_references=True, scalar=True):
+    """the variants named (all if none), with the styles they are compared with;
+    scalar=False leaves out those with simd no"""
+    if not scalar:
+        return [v for v in chosen_variants(labels, with_references) if v not in SCALAR]
     if not labels:
         return VARIANTS
     unknown = set(labels) - {label for label, _, _ in VARIANTS}
@@ -128,9 +131,11 @@ def main():
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--variants", nargs="+", metavar="LABEL",
                         help="only these (and the stock styles they are compared with)")
+    parser.add_argument("--no-scalar", action="store_true",
+                        help="leave out the variants with simd no (for a build older than it)")
     parser.add_argument("--log", help="LAMMPS log (default build/bench/log.pair_throughput.npN)")
     args = parser.parse_args()
-    variants = chosen_variants(args.variants)
+    variants = chosen_variants(args.variants, scalar=not args.no_scalar)
 
     work = os.path.join(ROOT, "build", "bench")
     os.makedirs(work, exist_ok=True)

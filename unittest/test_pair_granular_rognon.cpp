@@ -811,6 +811,20 @@ static std::string screen_output_of(const std::string &commands, std::vector<dou
   return text;
 }
 
+TEST(ContactBlocks, TheLogSaysWhichPathRuns)
+{
+  std::vector<double> forces;
+  const std::string blocks = screen_output_of(
+      packing() + "pair_style granular/rognon simd yes\npair_coeff * * kn 1000 damp 50\n", forces);
+  const std::string single = screen_output_of(
+      packing() + "pair_style granular/rognon simd no\npair_coeff * * kn 1000 damp 50\n", forces);
+  if (GcTest::comm_rank() == 0) {
+    EXPECT_NE(blocks.find("touching pairs with friction in SIMD blocks of 32 ("), std::string::npos)
+        << blocks;
+    EXPECT_NE(single.find("touching pairs one at a time (simd no)"), std::string::npos) << single;
+  }
+}
+
 static const char COHESIVE_FRICTIONAL[] =
     "pair_style granular/rognon\n"
     "pair_coeff * * kn 1000 damp 200 cohesion 0.01 0.01 tangential 285.7 0.5 0.5\n"

@@ -191,8 +191,9 @@ void PairGranularRognon::settings(int narg, char **arg)
   }
   if (comm->me == 0) {
     if (contact_blocks)
-      utils::logmesg(lmp, "Pair granular/rognon: touching pairs in SIMD blocks of {} ({})\n",
-                     ContactBlock::SIZE, contact_block_isa());
+      utils::logmesg(
+          lmp, "Pair granular/rognon: touching pairs with friction in SIMD blocks of {} ({})\n",
+          ContactBlock::SIZE, contact_block_isa());
     else
       utils::logmesg(lmp, "Pair granular/rognon: touching pairs one at a time (simd no)\n");
   }
@@ -645,9 +646,9 @@ void PairGranularRognon::coincident_centres(int i, int j) const
    springs of contacts that have opened; the second evaluates the listed
    pairs.  In a packing touching and non-touching neighbors alternate at
    random, so a single pass mispredicts the touching test about once per
-   neighbor.  With contact blocks (the default build) the second pass
-   gathers touching pairs into a ContactBlock, evaluated in SIMD when it is
-   full or the loop ends; forces, torques and springs are then applied in
+   neighbor.  With contact blocks (the default build, with friction) the
+   second pass gathers touching pairs into a ContactBlock, evaluated in SIMD
+   when it is full or the loop ends; forces, torques and springs are then applied in
    neighbor-list order, so every sum is formed in the same order as one
    contact at a time.  Everything the loop reads of the pair style and of
    atom I is copied to locals first: members and atom->... would be
@@ -683,7 +684,8 @@ void PairGranularRognon::eval()
   const double timestep = dt;
   int *_noalias const listed = interacting.data();
   const Param *const laws = param[0];
-  const bool blocks = contact_blocks;
+  // without friction a contact is too cheap for the gather and scatter of a block
+  const bool blocks = HISTORY && contact_blocks;
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -747,8 +749,9 @@ void PairGranularRognon::eval()
   const int queue_capacity = static_cast<int>(block_queue.size());
   int nlanes = 0, nqueued = 0;
   auto flush_block = [&]() {
-    evaluate_block<COHESION, SLIDING, ROLLING, TWISTING>(block, nlanes, laws, timestep,
-                                                         history_update);
+    if constexpr (HISTORY)
+      evaluate_block<COHESION, SLIDING, ROLLING, TWISTING>(block, nlanes, laws, timestep,
+                                                           history_update);
     for (int q = 0; q < nqueued; q++) {
       const BlockEntry &entry = queue[q];
       const int l = entry.lane;
