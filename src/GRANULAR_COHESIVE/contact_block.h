@@ -50,7 +50,7 @@ namespace GranularCohesive {
   }
 
   struct ContactBlock {
-    // lanes per block: a few SIMD vectors wide, small enough for L1 (13 kB)
+    // lanes per block: a few SIMD vectors wide, small enough for L1 (9 kB)
     static constexpr int SIZE = 32;
 
     // input of each lane
