@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 #include <vector>
 
 using namespace LAMMPS_NS::GranularCohesive;
@@ -176,21 +177,32 @@ std::vector<ContactParam> block_test_laws()
   return {base, sds, frictionless, no_rolling};
 }
 
-template <int COHESION, int SLIDING, int ROLLING, int TWISTING> void expect_block_is_scalar()
+template <int COHESION, int SLIDING, int ROLLING, int TWISTING, bool ONE_LAW>
+void expect_block_is_scalar()
 {
   constexpr int n = ContactBlock::SIZE - 3;    // a partly filled block
   constexpr HistoryLayout layout = history_layout(SLIDING, ROLLING);
   constexpr int record = history_size(SLIDING, ROLLING, TWISTING);
-  const auto laws = block_test_laws();
+  auto laws = block_test_laws();
+  // the one-law kernel: law 1 with exactly the terms of the kernel
+  if (ONE_LAW) {
+    ContactParam &one = laws[1];
+    one.tangential = SLIDING;
+    one.rolling = ROLLING ? TERM_COEFF : TERM_NONE;
+    one.twisting = TWISTING ? TERM_FIX : TERM_NONE;
+    one.twist_marshall = 1;
+    ASSERT_TRUE((fits_one_law<SLIDING, ROLLING, TWISTING>(one)));
+  }
   std::mt19937_64 rng(20261217 + 8 * COHESION + 4 * SLIDING + 2 * ROLLING + TWISTING);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   const double dt = 0.007;
 
   for (const bool update : {true, false}) {
+    if (ONE_LAW && !update) continue;    // the one-law kernel always updates the springs
     ContactBlock block;
     std::vector<Contact> contacts(n);
     for (int l = 0; l < n; l++) {
-      block.law[l] = l % static_cast<int>(laws.size());
+      block.law[l] = ONE_LAW ? 1 : l % static_cast<int>(laws.size());
       block.radi[l] = 0.5 + 0.2 * std::fabs(uniform(rng));
       block.radj[l] = (l % 7 == 3) ? 0.5 : 0.5 + 0.2 * std::fabs(uniform(rng));
       block.meff[l] = 0.3 + 0.2 * std::fabs(uniform(rng));
@@ -216,7 +228,8 @@ template <int COHESION, int SLIDING, int ROLLING, int TWISTING> void expect_bloc
       for (int k = 0; k < 7; k++) block.history[k][l] = (k < record) ? scale * uniform(rng) : 0.0;
     }
     const ContactBlock input = block;
-    evaluate_block<COHESION, SLIDING, ROLLING, TWISTING>(block, n, laws.data(), dt, update);
+    evaluate_block<COHESION, SLIDING, ROLLING, TWISTING, ONE_LAW>(
+        block, n, ONE_LAW ? &laws[1] : laws.data(), dt, update);
 
     int limits = 0;
     for (int l = 0; l < n; l++) {
@@ -247,25 +260,34 @@ template <int COHESION, int SLIDING, int ROLLING, int TWISTING> void expect_bloc
       limits += out.rolling_limit + out.twisting_limit;
     }
     // the random springs reach the limits in some lanes and not in others
-    if (ROLLING || TWISTING) {
+    if (!ONE_LAW && (ROLLING || TWISTING)) {
       EXPECT_GT(limits, 0);
       EXPECT_LT(limits, n * (ROLLING + TWISTING));
     }
   }
 }
+
+// every combination of cohesion, sliding, rolling, twisting (the bits of I),
+// each with the per-lane laws and with the one-law kernel
+template <std::size_t... I> void run_block_tests(std::index_sequence<I...>)
+{
+  (expect_block_is_scalar<(I >> 3) & 1, (I >> 2) & 1, (I >> 1) & 1, I & 1, false>(), ...);
+  (expect_block_is_scalar<(I >> 3) & 1, (I >> 2) & 1, (I >> 1) & 1, I & 1, true>(), ...);
+}
 }    // namespace
 
 TEST(ContactBlock, EveryLaneEqualsTheScalarLawBitForBit)
 {
-  expect_block_is_scalar<0, 0, 0, 0>();
-  expect_block_is_scalar<0, 1, 0, 0>();
-  expect_block_is_scalar<0, 1, 1, 0>();
-  expect_block_is_scalar<0, 1, 1, 1>();
-  expect_block_is_scalar<0, 0, 1, 1>();
-  expect_block_is_scalar<1, 0, 0, 0>();
-  expect_block_is_scalar<1, 1, 0, 0>();
-  expect_block_is_scalar<1, 1, 0, 1>();
-  expect_block_is_scalar<1, 0, 1, 0>();
-  expect_block_is_scalar<1, 0, 0, 1>();
-  expect_block_is_scalar<1, 1, 1, 1>();
+  run_block_tests(std::make_index_sequence<16>());
+}
+
+TEST(ContactBlock, OnlyALawWithExactlyTheKernelsTermsFitsTheOneLawKernel)
+{
+  auto laws = block_test_laws();    // base: every term, Marshall twisting
+  EXPECT_TRUE((fits_one_law<1, 1, 1>(laws[0])));
+  EXPECT_FALSE((fits_one_law<1, 1, 0>(laws[0])));
+  EXPECT_FALSE((fits_one_law<1, 1, 1>(laws[1])));    // sds twisting
+  EXPECT_FALSE((fits_one_law<1, 1, 1>(laws[2])));    // no sliding
+  EXPECT_FALSE((fits_one_law<1, 1, 1>(laws[3])));    // no rolling
+  EXPECT_TRUE((fits_one_law<1, 0, 1>(laws[3])));
 }

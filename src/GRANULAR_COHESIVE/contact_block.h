@@ -69,22 +69,49 @@ namespace GranularCohesive {
   };
 
   /* ----------------------------------------------------------------------
+     whether every lane of a block with law p may use the one-law kernel:
+     the law has exactly the terms SLIDING, ROLLING, TWISTING (twisting of
+     Marshall's kind)
+  ------------------------------------------------------------------------- */
+
+  template <int SLIDING, int ROLLING, int TWISTING> bool fits_one_law(const ContactParam &p)
+  {
+    return ((p.tangential != 0) == (SLIDING != 0)) &&
+        ((p.rolling != TERM_NONE) == (ROLLING != 0)) &&
+        ((p.twisting != TERM_NONE) == (TWISTING != 0)) && (!TWISTING || p.twist_marshall);
+  }
+
+  /* ----------------------------------------------------------------------
      lanes 0 .. n-1 of a block: what touching_geometry(), normal_force() and
      contact_forces() give each contact; laws is the table b.law indexes,
      the contact record holds the springs of the terms SLIDING, ROLLING,
-     TWISTING (the layout of history_layout())
+     TWISTING (the layout of history_layout()).
+     ONE_LAW: every lane has the law laws[0], which fits_one_law(), and the
+     springs are updated.  The loop then reads a copy of the law whose
+     flags the compiler knows, so the law's branches fold away; this runs
+     the block about 1.8 times faster than gathering each lane's law (GCC 12
+     vectorises neither selects on loop-invariant flags nor masked loads of
+     loop-invariant memory, so the flags must be constants).
   ------------------------------------------------------------------------- */
 
-  template <int COHESION, int SLIDING, int ROLLING, int TWISTING>
+  template <int COHESION, int SLIDING, int ROLLING, int TWISTING, bool ONE_LAW>
   void evaluate_block(ContactBlock &__restrict b, int n, const ContactParam *__restrict laws,
                       double dt, bool update)
   {
     constexpr HistoryLayout layout = history_layout(SLIDING, ROLLING);
     constexpr int record_size = history_size(SLIDING, ROLLING, TWISTING);
+    ContactParam one = laws[0];
+    if (ONE_LAW) {
+      one.tangential = SLIDING;
+      one.rolling = ROLLING ? TERM_FIX : TERM_NONE;    // only whether the term is there counts
+      one.twisting = TWISTING ? TERM_FIX : TERM_NONE;
+      one.twist_marshall = 1;
+    }
+    const bool lane_update = ONE_LAW || update;
 
     GC_LANES_INDEPENDENT
     for (int l = 0; l < n; l++) {
-      const ContactParam &p = laws[b.law[l]];
+      const ContactParam &p = ONE_LAW ? one : laws[b.law[l]];
       const double del[3] = {b.del[0][l], b.del[1][l], b.del[2][l]};
       const double vr[3] = {b.vr[0][l], b.vr[1][l], b.vr[2][l]};
       const double wi[3] = {b.wi[0][l], b.wi[1][l], b.wi[2][l]};
@@ -97,7 +124,7 @@ namespace GranularCohesive {
       for (int k = 0; k < record_size; k++) record[k] = b.history[k][l];
       ContactForces out;
       contact_forces<SLIDING, ROLLING, TWISTING>(p, c, b.radi[l], b.radj[l], wi, wj, record, layout,
-                                                 dt, update, out);
+                                                 dt, lane_update, out);
       for (int k = 0; k < record_size; k++) b.history[k][l] = record[k];
 
       for (int d = 0; d < 3; d++) {

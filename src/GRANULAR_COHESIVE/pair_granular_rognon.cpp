@@ -484,6 +484,26 @@ double PairGranularRognon::init_one(int i, int j)
 void PairGranularRognon::setup()
 {
   check_timestep();
+  find_shared_laws();
+}
+
+/* ----------------------------------------------------------------------
+   for each type pair the first one with the same law (indices into
+   param[0]): a block whose pairs share one law reads it once
+------------------------------------------------------------------------- */
+
+void PairGranularRognon::find_shared_laws()
+{
+  const int n = atom->ntypes + 1;
+  shared_law.resize(n * n);
+  for (int k = 0; k < n * n; k++) {
+    shared_law[k] = k;
+    for (int m = n + 1; m < k; m++)
+      if ((m % n > 0) && (k % n > 0) && param[0][m].same_as(param[0][k])) {
+        shared_law[k] = m;
+        break;
+      }
+  }
 }
 
 void PairGranularRognon::check_timestep()
@@ -577,6 +597,10 @@ void PairGranularRognon::compute(int eflag, int vflag)
                    radius_growth * atom->radius[i] / maxrad[itype]);
     }
   }
+
+  // setup() finds the shared laws; a compute without setup (rerun) may come first
+  const std::size_t ntypes1 = atom->ntypes + 1;
+  if (shared_law.size() != ntypes1 * ntypes1) find_shared_laws();
 
   static constexpr auto loops = make_contact_loops(std::make_index_sequence<32>());
   const int index = (any_cohesion << 4) | (any_tangential << 3) | (any_rolling << 2) |
@@ -684,6 +708,7 @@ void PairGranularRognon::eval()
   const double timestep = dt;
   int *_noalias const listed = interacting.data();
   const Param *const laws = param[0];
+  const int *const shared_laws = shared_law.data();
   // without friction a contact is too cheap for the gather and scatter of a block
   const bool blocks = HISTORY && contact_blocks;
 
@@ -748,10 +773,19 @@ void PairGranularRognon::eval()
   BlockEntry *const queue = block_queue.data();
   const int queue_capacity = static_cast<int>(block_queue.size());
   int nlanes = 0, nqueued = 0;
+  bool mixed_laws = false;
   auto flush_block = [&]() {
-    if constexpr (HISTORY)
-      evaluate_block<COHESION, SLIDING, ROLLING, TWISTING>(block, nlanes, laws, timestep,
-                                                           history_update);
+    if constexpr (HISTORY) {
+      if (nlanes > 0) {
+        const Param &law = laws[block.law[0]];
+        if (!mixed_laws && history_update && fits_one_law<SLIDING, ROLLING, TWISTING>(law))
+          evaluate_block<COHESION, SLIDING, ROLLING, TWISTING, true>(block, nlanes, &law, timestep,
+                                                                     true);
+        else
+          evaluate_block<COHESION, SLIDING, ROLLING, TWISTING, false>(block, nlanes, laws, timestep,
+                                                                      history_update);
+      }
+    }
     for (int q = 0; q < nqueued; q++) {
       const BlockEntry &entry = queue[q];
       const int l = entry.lane;
@@ -773,6 +807,7 @@ void PairGranularRognon::eval()
       add_touching_pair(entry.i, entry.j, laws[block.law[l]], del, out, block.a[l], block.delta[l]);
     }
     nlanes = nqueued = 0;
+    mixed_laws = false;
   };
 
   for (int ii = 0; ii < inum; ii++) {
@@ -857,7 +892,8 @@ void PairGranularRognon::eval()
         const int l = nlanes++;
         entry.lane = l;
         entry.history = history;
-        block.law[l] = static_cast<int>(&p - laws);
+        block.law[l] = shared_laws[&p - laws];
+        mixed_laws |= (block.law[l] != block.law[0]);
         block.rsq[l] = rsq;
         block.radi[l] = radi;
         block.radj[l] = radj;
@@ -1155,6 +1191,6 @@ double PairGranularRognon::memory_usage()
 {
   const int n = atom->ntypes + 1;
   return (double) n * n * (sizeof(Param) + sizeof(int) + sizeof(double)) +
-      (double) interacting.capacity() * sizeof(int) + sizeof(ContactBlock) +
-      (double) block_queue.capacity() * sizeof(BlockEntry);
+      (double) (interacting.capacity() + shared_law.capacity()) * sizeof(int) +
+      sizeof(ContactBlock) + (double) block_queue.capacity() * sizeof(BlockEntry);
 }
