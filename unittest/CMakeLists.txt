@@ -100,6 +100,11 @@ register_lammps_test(test_compute_structure_factor 2)
 register_lammps_test(test_compute_structure_factor 4)
 register_lammps_test(test_compute_structure_factor 8)
 
+# the contact law alone, one at a time and in blocks: built with the tests, not a test
+add_executable(bench_contact_block ${PROJECT_SOURCE_DIR}/bench/contact_block.cpp)
+target_include_directories(bench_contact_block PRIVATE ${PROJECT_SOURCE_DIR}/src/GRANULAR_COHESIVE)
+target_link_libraries(bench_contact_block PRIVATE gc_simd_flags)
+
 # the driver of bench/void_merge.py: built with the tests, not a test
 add_executable(bench_void_merge ${PROJECT_SOURCE_DIR}/bench/void_merge.cpp)
 target_include_directories(bench_void_merge PRIVATE ${PROJECT_SOURCE_DIR}/src/GRANULAR_COHESIVE)
