@@ -5,6 +5,7 @@
 
 #include "lammps_test_util.h"
 
+#include "atom.h"
 #include "contact_kernels.h"
 #include "domain.h"
 #include "force.h"
@@ -782,15 +783,37 @@ TEST(HardCases, CohesionTooStrongForTheStiffnessIsAnError)
   lmp.commands("pair_coeff * * kn 10 damp 0 cohesion 0.3 0.1\nrun 0 post no");
 }
 
+TEST(HardCases, EmptyBoxRunsWithEveryTerm)
+{
+  // no atoms at all (on every rank): the contact loop and its blocks see empty arrays
+  Lammps lmp;
+  lmp.commands(
+      "units lj\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+      "region box block 0 10 0 10 0 10\ncreate_box 2 box\n"
+      "pair_style granular/rognon\n"
+      "pair_coeff * * kn 1000 damp 200 cohesion 0.01 0.02 tangential 285.7 0.5 0.5\n"
+      "fix roll all friction/rolling 285.7 0.5 0.5\nfix twist all friction/twisting marshall\n"
+      "fix 1 all nve/sphere\nthermo_style custom step pe\nrun 10 post no");
+  EXPECT_EQ(lmp->atom->natoms, 0);
+  EXPECT_EQ(lmp.thermo("pe"), 0.0);
+}
+
 TEST(HardCases, CoincidentCentresAreAnErrorNamingTheAtoms)
 {
-  // error->one() ends a run on one rank: use a single-rank instance
-  Lammps lmp(GcTest::one_rank());
-  lmp.commands(two_grains(1.0, 1.0, 0.0));
-  lmp.commands("pair_style granular/rognon\npair_coeff * * kn 1000 damp 200");
-  const std::string message = lmp.error_of("run 0 post no");
-  EXPECT_NE(message.find("atoms 1 and 2"), std::string::npos) << message;
-  EXPECT_NE(message.find("coincident"), std::string::npos) << message;
+  // frictionless (one at a time), and with friction in SIMD blocks and without
+  for (const char *pair : {"pair_style granular/rognon\npair_coeff * * kn 1000 damp 200",
+                           "pair_style granular/rognon simd yes\npair_coeff * * kn 1000 damp 200 "
+                           "tangential 285.7 0.5 0.5",
+                           "pair_style granular/rognon simd no\npair_coeff * * kn 1000 damp 200 "
+                           "tangential 285.7 0.5 0.5"}) {
+    // error->one() ends a run on one rank: use a single-rank instance
+    Lammps lmp(GcTest::one_rank());
+    lmp.commands(two_grains(1.0, 1.0, 0.0));
+    lmp.commands(pair);
+    const std::string message = lmp.error_of("run 0 post no");
+    EXPECT_NE(message.find("atoms 1 and 2"), std::string::npos) << pair << ": " << message;
+    EXPECT_NE(message.find("coincident"), std::string::npos) << pair << ": " << message;
+  }
 }
 
 // run the commands with the screen output in a file; returns that output
