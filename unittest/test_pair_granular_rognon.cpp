@@ -783,6 +783,31 @@ TEST(HardCases, CohesionTooStrongForTheStiffnessIsAnError)
   lmp.commands("pair_coeff * * kn 10 damp 0 cohesion 0.3 0.1\nrun 0 post no");
 }
 
+// rerun calls no pair setup(): a law changed after a run must still be the one used
+TEST(ContactBlocks, ALawChangedBeforeRerunIsUsed)
+{
+  const GcTest::ScratchFile dump("rognon_rerun", "dump");
+  const std::string grains = two_grains(1.0, 1.0, 0.99) + "fix 1 all nve/sphere\n";
+  const std::string pair = "pair_style granular/rognon\n"
+                           "pair_coeff * * kn 1000 damp 20 tangential 285.7 0.5 0.5\n";
+  const std::string changed = "pair_coeff 1 2 kn 3000 damp 20 tangential 285.7 0.5 0.5\n";
+  std::vector<double> rerun, fresh;
+  {
+    Lammps lmp(GcTest::one_rank());
+    lmp.commands(grains + pair + "dump d all custom 1 " + dump.path +
+                 " id type x y z\nrun 0 post no\nundump d\n" + changed + "rerun " + dump.path +
+                 " dump x y z");
+    rerun = lmp.gather("f");
+  }
+  {
+    Lammps lmp(GcTest::one_rank());
+    lmp.commands(grains + pair + changed + "run 0 post no");
+    fresh = lmp.gather("f");
+  }
+  ASSERT_GT(std::fabs(fresh[0]), 0.0);
+  EXPECT_EQ(rerun, fresh);
+}
+
 TEST(HardCases, EmptyBoxRunsWithEveryTerm)
 {
   // no atoms at all (on every rank): the contact loop and its blocks see empty arrays

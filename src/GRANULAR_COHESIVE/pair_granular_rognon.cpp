@@ -340,6 +340,8 @@ void PairGranularRognon::init_style()
     error->all(FLERR, "Pair style granular/rognon does not support run_style respa");
   // the pass-1 list of the contact loop: no neighbor list is longer than neigh_modify one
   interacting.resize(neighbor->oneatom);
+  // filled by init_one()
+  shared_law.assign((atom->ntypes + 1) * (atom->ntypes + 1), 0);
   for (int m = 1; m < 4; m++) {
     const double factor = force->special_lj[m];
     if ((factor != 0.0) && (factor != 1.0))
@@ -467,6 +469,8 @@ double PairGranularRognon::init_one(int i, int j)
   Param &p = param[i][j];
   p.fn0_shift = fncrit_shift(fncrit_mode, p.fc);
   param[j][i] = p;
+  const int n = atom->ntypes + 1;
+  shared_law[i * n + j] = shared_law[j * n + i] = first_with_law(i, j);
 
   double reach = p.attracts() ? p.range : 0.0;
   double cut = maxrad[i] + maxrad[j];
@@ -478,32 +482,27 @@ double PairGranularRognon::init_one(int i, int j)
 }
 
 /* ----------------------------------------------------------------------
+   the index in param[0] of the first type pair with the law of I,J among
+   those init_one() has finished (Pair::init() goes through I <= J row by
+   row): a block whose pairs share one law reads it once
+------------------------------------------------------------------------- */
+
+int PairGranularRognon::first_with_law(int i, int j) const
+{
+  const int n = atom->ntypes + 1;
+  for (int a = 1; a <= i; a++)
+    for (int b = a; b < ((a == i) ? j : n); b++)
+      if (param[a][b].same_as(param[i][j])) return a * n + b;
+  return i * n + j;
+}
+
+/* ----------------------------------------------------------------------
    warn when the time step is large against the shortest contact time
 ------------------------------------------------------------------------- */
 
 void PairGranularRognon::setup()
 {
   check_timestep();
-  find_shared_laws();
-}
-
-/* ----------------------------------------------------------------------
-   for each type pair the first one with the same law (indices into
-   param[0]): a block whose pairs share one law reads it once
-------------------------------------------------------------------------- */
-
-void PairGranularRognon::find_shared_laws()
-{
-  const int n = atom->ntypes + 1;
-  shared_law.resize(n * n);
-  for (int k = 0; k < n * n; k++) {
-    shared_law[k] = k;
-    for (int m = n + 1; m < k; m++)
-      if ((m % n > 0) && (k % n > 0) && param[0][m].same_as(param[0][k])) {
-        shared_law[k] = m;
-        break;
-      }
-  }
 }
 
 void PairGranularRognon::check_timestep()
@@ -597,10 +596,6 @@ void PairGranularRognon::compute(int eflag, int vflag)
                    radius_growth * atom->radius[i] / maxrad[itype]);
     }
   }
-
-  // setup() finds the shared laws; a compute without setup (rerun) may come first
-  const std::size_t ntypes1 = atom->ntypes + 1;
-  if (shared_law.size() != ntypes1 * ntypes1) find_shared_laws();
 
   static constexpr auto loops = make_contact_loops(std::make_index_sequence<32>());
   const int index = (any_cohesion << 4) | (any_tangential << 3) | (any_rolling << 2) |

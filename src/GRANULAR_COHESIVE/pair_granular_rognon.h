@@ -100,14 +100,14 @@ class PairGranularRognon : public Pair {
     double del[3], rsq;    // a gap's separation
   };
   std::vector<BlockEntry> block_queue;
-  std::vector<int> shared_law;    // the first index in param[0] with the same law
+  std::vector<int> shared_law;    // per type pair: the first index in param[0] with its law
 
   void allocate();
   void mix_param(int, int);
   void update_pair_flags();
   void apply_friction_fixes();
   void check_timestep();
-  void find_shared_laws();
+  int first_with_law(int, int) const;
   void setup_history();
   template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG> void eval();
 
