@@ -793,14 +793,14 @@ TEST(ContactBlocks, ALawChangedBeforeRerunIsUsed)
   const std::string changed = "pair_coeff 1 2 kn 3000 damp 20 tangential 285.7 0.5 0.5\n";
   std::vector<double> rerun, fresh;
   {
-    Lammps lmp(GcTest::one_rank());
+    Lammps lmp;
     lmp.commands(grains + pair + "dump d all custom 1 " + dump.path +
                  " id type x y z\nrun 0 post no\nundump d\n" + changed + "rerun " + dump.path +
                  " dump x y z");
     rerun = lmp.gather("f");
   }
   {
-    Lammps lmp(GcTest::one_rank());
+    Lammps lmp;
     lmp.commands(grains + pair + changed + "run 0 post no");
     fresh = lmp.gather("f");
   }
