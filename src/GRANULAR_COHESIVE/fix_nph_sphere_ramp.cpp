@@ -5,12 +5,16 @@
      P(t) = P_start + (P_stop - P_start) min(1, (t - t0) / tau_ramp)
    in simulation time t, independent of how the work is split into runs, of
    timestep changes and of restarts; held at P_stop after the ramp.
+   With keyword pdamp_unloaded the barostat mass follows the load: light
+   while the grains carry no pressure, that of Pdamp once they carry P_stop.
 ------------------------------------------------------------------------- */
 
 #include "fix_nph_sphere_ramp.h"
 
+#include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "force.h"
 #include "input.h"
 #include "update.h"
 #include "variable.h"
@@ -24,11 +28,12 @@ using namespace LAMMPS_NS;
 
 /* ----------------------------------------------------------------------
    fix ID all nph/sphere/ramp <fix nph/sphere arguments> ramp TAU [origin T0]
-     [target NAME]
+     [target NAME] [pdamp_unloaded TAU_U]
 ------------------------------------------------------------------------- */
 
 FixNPHSphereRamp::RampArgs::RampArgs(LAMMPS *lmp, int narg, char **arg) :
-    tau_ramp(-1.0), origin(std::numeric_limits<double>::quiet_NaN())
+    tau_ramp(-1.0), origin(std::numeric_limits<double>::quiet_NaN()),
+    pdamp_unloaded(std::numeric_limits<double>::quiet_NaN())
 {
   bool have_ramp = false;
   for (int iarg = 0; iarg < narg; iarg++) {
@@ -52,6 +57,14 @@ FixNPHSphereRamp::RampArgs::RampArgs(LAMMPS *lmp, int narg, char **arg) :
         lmp->error->all(FLERR, "Fix nph/sphere/ramp target must be a variable name, got {}",
                         target);
       iarg++;
+    } else if (iarg >= 3 && strcmp(arg[iarg], "pdamp_unloaded") == 0) {
+      if (iarg + 1 >= narg)
+        utils::missing_cmd_args(FLERR, "fix nph/sphere/ramp pdamp_unloaded", lmp->error);
+      pdamp_unloaded = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(pdamp_unloaded > 0.0) || !std::isfinite(pdamp_unloaded))
+        lmp->error->all(FLERR, "Fix nph/sphere/ramp pdamp_unloaded must be > 0, got {}",
+                        arg[iarg + 1]);
+      iarg++;
     } else
       rest.push_back(arg[iarg]);
   }
@@ -65,7 +78,8 @@ FixNPHSphereRamp::FixNPHSphereRamp(LAMMPS *lmp, int narg, char **arg) :
 
 FixNPHSphereRamp::FixNPHSphereRamp(LAMMPS *lmp, RampArgs &&ramp) :
     FixNPHSphere(lmp, static_cast<int>(ramp.rest.size()), ramp.rest.data()),
-    tau_ramp(ramp.tau_ramp), target_name(ramp.target), target_var(-1)
+    tau_ramp(ramp.tau_ramp), target_name(ramp.target), target_var(-1),
+    pdamp_unloaded(ramp.pdamp_unloaded), load_carried(0.0)
 {
   if (igroup != 0) error->all(FLERR, "Fix nph/sphere/ramp must use group all");
 
@@ -75,9 +89,21 @@ FixNPHSphereRamp::FixNPHSphereRamp(LAMMPS *lmp, RampArgs &&ramp) :
     ramp_stop[i] = p_stop[i];
   }
 
-  // one more vector element: the current hydrostatic target pressure
+  if (!std::isnan(pdamp_unloaded)) {
+    double final_pressure = 0.0;
+    for (int i = 0; i < 3; i++)
+      if (p_flag[i]) final_pressure += ramp_stop[i];
+    if (!(final_pressure > 0.0))
+      error->all(FLERR, "Fix nph/sphere/ramp pdamp_unloaded needs a positive final pressure");
+    for (int i = 0; i < 6; i++)
+      if (p_flag[i] && pdamp_unloaded > 1.0 / p_freq[i])
+        error->all(FLERR, "Fix nph/sphere/ramp pdamp_unloaded {} exceeds Pdamp {}", pdamp_unloaded,
+                   1.0 / p_freq[i]);
+  }
+
+  // two more vector elements: the hydrostatic target pressure and the load carried
   base_size_vector = size_vector;
-  size_vector++;
+  size_vector += 2;
   find_target_variable();
 }
 
@@ -88,9 +114,15 @@ void FixNPHSphereRamp::init()
   FixNPHSphere::init();
   // looked up every run: variables may be deleted and defined again between runs
   find_target_variable();
-  if (comm->me == 0)
+  if (comm->me == 0) {
     utils::logmesg(lmp, "Fix {} (nph/sphere/ramp): target pressure is f_{}[{}]{}\n", id, id,
                    base_size_vector + 1, target_name.empty() ? "" : " and v_" + target_name);
+    if (!std::isnan(pdamp_unloaded))
+      utils::logmesg(lmp,
+                     "Fix {} (nph/sphere/ramp): barostat damping time {} without load, {} once "
+                     "the grains carry the final pressure; load carried is f_{}[{}]\n",
+                     id, pdamp_unloaded, 1.0 / p_freq_max, id, base_size_vector + 2);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -143,44 +175,92 @@ void FixNPHSphereRamp::set_ramp_target()
     p_start[i] = p_stop[i] = ramp_start[i] + progress * (ramp_stop[i] - ramp_start[i]);
 }
 
+/* ----------------------------------------------------------------------
+   the load: the largest fraction of the final hydrostatic pressure that the
+   measured pressure (fix nh's p_current, of the last step) has reached
+------------------------------------------------------------------------- */
+
+void FixNPHSphereRamp::follow_load()
+{
+  double carried = 0.0, final_pressure = 0.0;
+  for (int i = 0; i < 3; i++)
+    if (p_flag[i]) {
+      carried += p_current[i];
+      final_pressure += ramp_stop[i];
+    }
+  if (final_pressure > 0.0)
+    load_carried = std::max(load_carried, std::min(1.0, carried / final_pressure));
+}
+
+/* ----------------------------------------------------------------------
+   pdamp_unloaded: the barostat's damping time goes linearly with the load
+   from TAU_U to Pdamp, its mass W = (N+1) kT tau^2 as in fix nh.  Only ever
+   heavier: a packing that carried its load stays on the stable mass.  The
+   barostat momentum W d(omega)/dt is kept across a change of mass.
+------------------------------------------------------------------------- */
+
+void FixNPHSphereRamp::set_barostat_masses(bool keep_momentum)
+{
+  if (std::isnan(pdamp_unloaded)) return;
+  const double nkt = (atom->natoms + 1) * force->boltz * t_target;
+  for (int i = 0; i < 6; i++)
+    if (p_flag[i]) {
+      const double pdamp = pdamp_unloaded + load_carried * (1.0 / p_freq[i] - pdamp_unloaded);
+      const double mass = nkt * pdamp * pdamp;
+      if (keep_momentum) omega_dot[i] *= omega_mass[i] / mass;
+      omega_mass[i] = mass;
+    }
+}
+
 void FixNPHSphereRamp::setup(int vflag)
 {
   set_ramp_target();
-  FixNPHSphere::setup(vflag);
+  FixNPHSphere::setup(vflag);    // sets the masses of Pdamp
+  set_barostat_masses(false);    // back to those of the load carried
   report_target();
 }
 
 void FixNPHSphereRamp::initial_integrate(int vflag)
 {
   set_ramp_target();
+  follow_load();
+  set_barostat_masses(true);
   FixNPHSphere::initial_integrate(vflag);
   report_target();
 }
 
 /* ----------------------------------------------------------------------
-   the vector of fix nph/sphere, then the hydrostatic target pressure
+   the vector of fix nph/sphere, then the hydrostatic target pressure and
+   the load carried
 ------------------------------------------------------------------------- */
 
 double FixNPHSphereRamp::compute_vector(int n)
 {
   if (n < base_size_vector) return FixNPHSphere::compute_vector(n);
-  return p_hydro;
+  if (n == base_size_vector) return p_hydro;
+  return load_carried;
 }
 
 /* ----------------------------------------------------------------------
-   restart: the state of fix nph/sphere, then the ramp origin and duration
+   restart: the state of fix nph/sphere, then the ramp origin, the layout
+   (negative: the first layout had the ramp time, always > 0, here), the ramp
+   time and the load carried.  Files of the first layout end at the ramp time.
 ------------------------------------------------------------------------- */
+
+static constexpr double RESTART_LAYOUT_LOAD = -2.0;
 
 int FixNPHSphereRamp::size_restart_global()
 {
-  return FixNPHSphere::size_restart_global() + 2;
+  return FixNPHSphere::size_restart_global() + 4;
 }
 
 int FixNPHSphereRamp::pack_restart_data(double *list)
 {
   int n = FixNPHSphere::pack_restart_data(list);
   list[n++] = ramp_origin;
+  list[n++] = RESTART_LAYOUT_LOAD;
   list[n++] = tau_ramp;
+  list[n++] = load_carried;
   return n;
 }
 
@@ -188,11 +268,16 @@ void FixNPHSphereRamp::restart(char *buf)
 {
   FixNPHSphere::restart(buf);
   const auto *list = reinterpret_cast<const double *>(buf);
-  const int n = FixNPHSphere::size_restart_global();
-  ramp_origin = list[n];
-  if (list[n + 1] != tau_ramp)
+  int n = FixNPHSphere::size_restart_global();
+  ramp_origin = list[n++];
+  const bool has_load = list[n] == RESTART_LAYOUT_LOAD;
+  if (has_load) n++;
+  const double tau_file = list[n++];
+  // a file without it: the load is found again from the pressure of the first step
+  load_carried = has_load ? list[n] : 0.0;
+  if (tau_file != tau_ramp)
     error->warning(FLERR,
                    "Fix nph/sphere/ramp: ramp time {} differs from {} in the restart file; the "
                    "ramp continues from time {} with the new ramp time",
-                   tau_ramp, list[n + 1], ramp_origin);
+                   tau_ramp, tau_file, ramp_origin);
 }

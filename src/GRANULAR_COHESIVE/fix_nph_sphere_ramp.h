@@ -33,8 +33,9 @@ class FixNPHSphereRamp : public FixNPHSphere {
     RampArgs(class LAMMPS *, int, char **);
     std::vector<char *> rest;
     double tau_ramp;
-    double origin;         // simulation time the ramp starts, NaN: when the fix is defined
-    std::string target;    // internal variable that reports the target pressure, or empty
+    double origin;            // simulation time the ramp starts, NaN: when the fix is defined
+    std::string target;       // internal variable that reports the target pressure, or empty
+    double pdamp_unloaded;    // barostat damping time of unloaded grains, NaN: Pdamp throughout
   };
   FixNPHSphereRamp(class LAMMPS *, RampArgs &&);
 
@@ -44,9 +45,13 @@ class FixNPHSphereRamp : public FixNPHSphere {
   int base_size_vector;                  // length of the fix nph/sphere vector
   std::string target_name;               // internal variable set to the target, or empty
   int target_var;                        // its index in Variable
+  double pdamp_unloaded;                 // keyword pdamp_unloaded, NaN when not given
+  double load_carried;    // largest fraction of the final pressure the grains carried so far
 
   void find_target_variable();
   void report_target();
+  void follow_load();
+  void set_barostat_masses(bool keep_momentum);
 
   double current_time() const;
   void set_ramp_target();
