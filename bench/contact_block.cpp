@@ -53,7 +53,9 @@ void random_block(ContactBlock &b)
     b.law[l] = 0;
     b.radi[l] = (l % 2) ? 0.5 : 0.7;
     b.radj[l] = (l % 3) ? 0.5 : 0.7;
-    b.meff[l] = 0.4;
+    b.mi[l] = (l % 2) ? 0.5 : 1.4;
+    b.mj[l] = (l % 3) ? 0.5 : 1.4;
+    b.fixed_i[l] = b.fixed_j[l] = 0;
     double del[3], norm = 0.0;
     for (double &d : del) {
       d = uniform(rng);
@@ -98,8 +100,9 @@ int main(int argc, char **argv)
       double record[7];
       for (int k = 0; k < 7; k++) record[k] = block.history[k][l];
       Contact c;
-      touching_geometry(del, std::sqrt(block.rsq[l]), block.radi[l], block.radj[l], block.meff[l],
-                        vr, c);
+      const double meff =
+          reduced_mass(block.mi[l], block.mj[l], block.fixed_i[l], block.fixed_j[l]);
+      touching_geometry(del, std::sqrt(block.rsq[l]), block.radi[l], block.radj[l], meff, vr, c);
       normal_force<1>(law, c);
       ContactForces out;
       contact_forces<1, 1, 1>(law, c, block.radi[l], block.radj[l], wi, wj, record, layout, DT,

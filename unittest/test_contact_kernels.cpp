@@ -205,7 +205,11 @@ void expect_block_is_scalar()
       block.law[l] = ONE_LAW ? 1 : l % static_cast<int>(laws.size());
       block.radi[l] = 0.5 + 0.2 * std::fabs(uniform(rng));
       block.radj[l] = (l % 7 == 3) ? 0.5 : 0.5 + 0.2 * std::fabs(uniform(rng));
-      block.meff[l] = 0.3 + 0.2 * std::fabs(uniform(rng));
+      block.mi[l] = 0.3 + 0.2 * std::fabs(uniform(rng));
+      block.mj[l] = 0.3 + 0.2 * std::fabs(uniform(rng));
+      // a frozen grain on either side now and then (fix freeze)
+      block.fixed_i[l] = (l % 11 == 4);
+      block.fixed_j[l] = (l % 13 == 6);
       double del[3], norm = 0.0;
       for (double &d : del) {
         d = uniform(rng);
@@ -241,8 +245,9 @@ void expect_block_is_scalar()
       double history[7];
       for (int k = 0; k < 7; k++) history[k] = input.history[k][l];
       Contact c;
-      touching_geometry(del, std::sqrt(input.rsq[l]), input.radi[l], input.radj[l], input.meff[l],
-                        vr, c);
+      const double meff =
+          reduced_mass(input.mi[l], input.mj[l], input.fixed_i[l], input.fixed_j[l]);
+      touching_geometry(del, std::sqrt(input.rsq[l]), input.radi[l], input.radj[l], meff, vr, c);
       normal_force<COHESION>(p, c);
       ContactForces out;
       contact_forces<SLIDING, ROLLING, TWISTING>(p, c, input.radi[l], input.radj[l], wi, wj,

@@ -530,6 +530,8 @@ TEST_P(ContactBlocks, RunBitForBitAsOneContactAtATime)
     lmp.commands(packing(newton));
     lmp.commands(fmt::format("pair_style granular/rognon fncrit elastic simd {}\n{}"
                              "fix 1 all nve/sphere\n"
+                             "group held id <= 20\n"    // lanes with a frozen grain
+                             "fix hold held freeze\n"
                              "thermo_style custom step pe\n"
                              "thermo 100\n"
                              "neigh_modify every 1 delay 0 check yes\n"

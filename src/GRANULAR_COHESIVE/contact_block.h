@@ -57,8 +57,10 @@ namespace GranularCohesive {
     int law[SIZE];          // index into the table of contact laws
     double del[3][SIZE];    // x_i - x_j, |del| > 0
     double rsq[SIZE];       // |del|^2
-    double radi[SIZE], radj[SIZE], meff[SIZE];
-    double vr[3][SIZE];    // v_i - v_j
+    double radi[SIZE], radj[SIZE];
+    double mi[SIZE], mj[SIZE];           // masses: the reduced mass is a lane's division
+    int fixed_i[SIZE], fixed_j[SIZE];    // the grain is in the fix freeze group
+    double vr[3][SIZE];                  // v_i - v_j
     double wi[3][SIZE], wj[3][SIZE];
     double history[7][SIZE];    // contact record, updated in place
     // output of each lane
@@ -117,7 +119,8 @@ namespace GranularCohesive {
       const double wi[3] = {b.wi[0][l], b.wi[1][l], b.wi[2][l]};
       const double wj[3] = {b.wj[0][l], b.wj[1][l], b.wj[2][l]};
       Contact c;
-      touching_geometry(del, std::sqrt(b.rsq[l]), b.radi[l], b.radj[l], b.meff[l], vr, c);
+      const double meff = reduced_mass(b.mi[l], b.mj[l], b.fixed_i[l], b.fixed_j[l]);
+      touching_geometry(del, std::sqrt(b.rsq[l]), b.radi[l], b.radj[l], meff, vr, c);
       normal_force<COHESION>(p, c);
 
       double record[7];

@@ -110,6 +110,14 @@ namespace GranularCohesive {
     bool rolling_limit, twisting_limit;    // the term sits at its Coulomb limit
   };
 
+  // reduced mass of a pair; a grain that cannot move (fix freeze) lends the other its mass
+  GC_INLINE double reduced_mass(double mi, double mj, bool i_fixed, bool j_fixed)
+  {
+    if (i_fixed) return mj;
+    if (j_fixed) return mi;
+    return mi * mj / (mi + mj);
+  }
+
   /* ----------------------------------------------------------------------
      geometry of a touching pair from del = x_i - x_j and r = |del| > 0,
      the radii, the reduced mass and the relative velocity v_i - v_j

@@ -621,19 +621,6 @@ static GC_INLINE void add_pair_force(double *f, int i, int j, double fx, double 
 }
 
 /* ----------------------------------------------------------------------
-   reduced mass of a pair; a grain of the fix freeze group is immovable
-------------------------------------------------------------------------- */
-
-static GC_INLINE double reduced_mass(double mi, double mj, int maski, int maskj, int freeze_bit)
-{
-  if (freeze_bit) {
-    if (maski & freeze_bit) return mj;
-    if (maskj & freeze_bit) return mi;
-  }
-  return mi * mj / (mi + mj);
-}
-
-/* ----------------------------------------------------------------------
    a touching pair (delta > 0) of atoms I and J: normal, overlap, contact
    radius, reduced mass, relative velocity and the normal force F_ne + F_damp
 ------------------------------------------------------------------------- */
@@ -702,6 +689,7 @@ void PairGranularRognon::eval()
   const HistoryLayout springs = layout;
   const double timestep = dt;
   int *_noalias const listed = interacting.data();
+  double *_noalias geometry = interacting_geometry.data();
   const Param *const laws = param[0];
   const int *const shared_laws = shared_law.data();
   // without friction a contact is too cheap for the gather and scatter of a block
@@ -817,14 +805,21 @@ void PairGranularRognon::eval()
     const int jnum = numneigh[i];
     int *touch = HISTORY ? firsttouch[i] : nullptr;
     double *allhistory = HISTORY ? firsthistory[i] : nullptr;
+    if (4 * jnum > static_cast<int>(interacting_geometry.size())) {
+      interacting_geometry.resize(4 * jnum);
+      geometry = interacting_geometry.data();
+    }
 
-    // pass 1: which neighbors interact
+    // pass 1: which neighbors interact, and where they are
     int nlisted = 0;
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xi[0] - x[3 * j], dely = xi[1] - x[3 * j + 1];
-      const double delz = xi[2] - x[3 * j + 2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
+      double *_noalias const g = &geometry[4 * nlisted];
+      g[0] = xi[0] - x[3 * j];
+      g[1] = xi[1] - x[3 * j + 1];
+      g[2] = xi[2] - x[3 * j + 2];
+      const double rsq = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+      g[3] = rsq;
       const double radsum = radi + radius[j];
       const bool touching = rsq < radsum * radsum;
       bool interacts = touching;
@@ -846,11 +841,13 @@ void PairGranularRognon::eval()
     for (int kk = 0; kk < nlisted; kk++) {
       const int jj = listed[kk];
       int j = jlist[jj];
-      if (special_lj[sbmask(j)] == 0.0) continue;
+      // special bits are rare in granular systems: test them before the table
+      if (sbmask(j) && (special_lj[sbmask(j)] == 0.0)) continue;
       j &= NEIGHMASK;
 
-      const double del[3] = {xi[0] - x[3 * j], xi[1] - x[3 * j + 1], xi[2] - x[3 * j + 2]};
-      const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+      const double *g = &geometry[4 * kk];
+      const double del[3] = {g[0], g[1], g[2]};
+      const double rsq = g[3];
       const double radj = radius[j];
       const double radsum = radi + radj;
       const Param &p = parami[type[j]];
@@ -864,9 +861,9 @@ void PairGranularRognon::eval()
           continue;
         }
         Contact c;
-        touching_contact<COHESION>(i, j, p, del, rsq, radi, radj,
-                                   reduced_mass(mi, rmass[j], maski, mask[j], freeze_bit), vi,
-                                   &v[3 * j], c);
+        touching_contact<COHESION>(
+            i, j, p, del, rsq, radi, radj,
+            reduced_mass(mi, rmass[j], maski & freeze_bit, mask[j] & freeze_bit), vi, &v[3 * j], c);
         ContactForces out;
         contact_forces<SLIDING, ROLLING, TWISTING>(p, c, radi, radj, wi, &omega[3 * j], history,
                                                    springs, timestep, history_update, out);
@@ -892,7 +889,10 @@ void PairGranularRognon::eval()
         block.rsq[l] = rsq;
         block.radi[l] = radi;
         block.radj[l] = radj;
-        block.meff[l] = reduced_mass(mi, rmass[j], maski, mask[j], freeze_bit);
+        block.mi[l] = mi;
+        block.mj[l] = rmass[j];
+        block.fixed_i[l] = maski & freeze_bit;
+        block.fixed_j[l] = mask[j] & freeze_bit;
         for (int d = 0; d < 3; d++) {
           block.del[d][l] = del[d];
           block.vr[d][l] = vi[d] - v[3 * j + d];
@@ -1144,8 +1144,8 @@ double PairGranularRognon::single(int i, int j, int itype, int jtype, double rsq
   double **x = atom->x;
   double **omega = atom->omega;
   const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-  const double meff =
-      reduced_mass(atom->rmass[i], atom->rmass[j], atom->mask[i], atom->mask[j], freeze_group_bit);
+  const double meff = reduced_mass(atom->rmass[i], atom->rmass[j], atom->mask[i] & freeze_group_bit,
+                                   atom->mask[j] & freeze_group_bit);
   Contact c;
   touching_contact<1>(i, j, p, del, rsq, radi, radj, meff, atom->v[i], atom->v[j], c);
   fforce = c.fntot / r;
@@ -1187,5 +1187,6 @@ double PairGranularRognon::memory_usage()
   const int n = atom->ntypes + 1;
   return (double) n * n * (sizeof(Param) + sizeof(int) + sizeof(double)) +
       (double) (interacting.capacity() + shared_law.capacity()) * sizeof(int) +
-      sizeof(ContactBlock) + (double) block_queue.capacity() * sizeof(BlockEntry);
+      (double) interacting_geometry.capacity() * sizeof(double) + sizeof(ContactBlock) +
+      (double) block_queue.capacity() * sizeof(BlockEntry);
 }

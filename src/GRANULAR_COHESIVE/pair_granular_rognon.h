@@ -85,8 +85,10 @@ class PairGranularRognon : public Pair {
   int neighprev;    // search start for single()
 
   // the neighbors of one atom that touch it or feel its cohesion: indices
-  // into its neighbor list, found in a first pass without branches
+  // into its neighbor list, found in a first pass without branches, and
+  // their separation and its square (4 values each), grown to the longest list
   std::vector<int> interacting;
+  std::vector<double> interacting_geometry;
 
   // touching pairs evaluated in SIMD blocks (pair_style keyword simd): the
   // block, and the interacting pairs queued for it in neighbor-list order
