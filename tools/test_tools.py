@@ -1,6 +1,9 @@
 #!/usr/bin/python3
 """Tests of the analysis tools on small synthetic outputs (run by ctest)."""
 
+import contextlib
+import io
+import math
 import os
 import pathlib
 import stat
@@ -14,6 +17,7 @@ import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "bench"))
+import collapse  # noqa: E402
 import gc_analysis  # noqa: E402
 import kinetics  # noqa: E402
 import lammps_runs  # noqa: E402
@@ -55,6 +59,76 @@ def write_grid(path, labels):
         ITEM: GRID CELLS c_v:grid:label
         """)
     path.write_text(header + "\n".join(str(v) for v in labels.ravel()) + "\n")
+
+
+class CollapseTest(unittest.TestCase):
+    """tools/collapse.py on tables of a made-up phi_settled(tau_ramp, F_c)."""
+
+    HEADER = "gc_fncrit\tgc_Fc\tmodel\ttau_ramp\tseed\tn\thold\tphi_settled\n"
+
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.path = pathlib.Path(self.tmp.name)
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def table(self, name, law, fcs, taus, column=True):
+        lines = [self.HEADER if column else self.HEADER.replace("gc_Fc\t", "")]
+        for fc in fcs:
+            for tau in taus:
+                for seed, noise in ((1, 0.001), (2, -0.001)):
+                    cells = ["elastic", f"{fc:g}", "4", f"{tau:g}", str(seed), "1000", "1000",
+                             f"{law(tau, fc) + noise:.6f}"]
+                    if not column:
+                        del cells[1]
+                    lines.append("\t".join(cells) + "\n")
+        (self.path / name).write_text("".join(lines))
+        return str(self.path / name)
+
+    def test_a_curve_of_tau_fc_squared_is_found(self):
+        def law(tau, fc):
+            x = math.log10(tau * fc ** 2)
+            return 0.4 - 0.06 * x + 0.004 * x * x
+
+        fitted = self.table("fc.tsv", law, (0.01, 0.02), (100, 1000, 10000))
+        # a table without the knob's column gets its value from the filter
+        base = self.table("base.tsv", law, (0.05,), (100, 1000, 10000), column=False)
+        check = self.table("check.tsv", law, (0.2,), (100,))
+        out = self.path / "out"
+        with contextlib.redirect_stdout(io.StringIO()) as printed:
+            self.assertEqual(collapse.main([fitted, base + ":gc_Fc=0.05,gc_fncrit=elastic",
+                                            "--knob", "gc_Fc", "--predict", check,
+                                            "--out", str(out)]), 0)
+        text = printed.getvalue()
+        self.assertIn("9 means, beta = 2 ", text)
+        self.assertIn("seed scatter 0.0010", text)
+        self.assertRegex(text, r"predicted gc_Fc 0.2 tau_ramp 100: measured 0.\d+ \+- 0.0010 "
+                               r"\(2 seeds\), curve 0.\d+, difference [+-]0.000\d")
+        self.assertGreater((out / "collapse.png").stat().st_size, 5000)
+
+    def test_a_knob_that_moves_the_level_does_not_collapse(self):
+        def law(tau, fc):
+            return 0.5 - 0.05 * math.log10(tau) + 3.0 * fc
+
+        means = collapse.read_means([self.table("level.tsv", law, (0.01, 0.03, 0.05),
+                                                (100, 1000, 10000))], "gc_Fc", 4)
+        result = collapse.collapse(means)
+        self.assertGreater(result["rms"], 10 * result["scatter"])
+
+    def test_filters_and_missing_columns_are_reported(self):
+        table = self.table("t.tsv", lambda tau, fc: 0.4, (0.01,), (100, 1000), column=False)
+        with self.assertRaisesRegex(SystemExit, "has no gc_Fc: give it as"):
+            collapse.read_means([table], "gc_Fc", 4)
+        with self.assertRaisesRegex(SystemExit, "is not NAME=VALUE"):
+            collapse.read_means([table + ":gc_Fc"], "gc_Fc", 4)
+        self.assertEqual(collapse.read_means([table + ":gc_Fc=0.01,gc_fncrit=net"], "gc_Fc", 4),
+                         {})
+        with self.assertRaisesRegex(SystemExit, "one value of the knob only"):
+            collapse.collapse(collapse.read_means([table + ":gc_Fc=0.01"] * 1 +
+                                                  [self.table("u.tsv", lambda tau, fc: 0.3,
+                                                              (0.01,), (1e4, 1e5))],
+                                                  "gc_Fc", 4))
 
 
 class FitTest(unittest.TestCase):
