@@ -24,13 +24,6 @@
 #define GC_INLINE inline
 #endif
 
-// a cache line that will be written soon (a hint: no effect on results)
-#if defined(__GNUC__)
-#define GC_PREFETCH_WRITE(address) __builtin_prefetch((address), 1)
-#else
-#define GC_PREFETCH_WRITE(address)
-#endif
-
 namespace LAMMPS_NS {
 namespace GranularCohesive {
 

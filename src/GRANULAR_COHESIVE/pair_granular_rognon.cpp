@@ -889,9 +889,6 @@ void PairGranularRognon::eval()
         block.rsq[l] = rsq;
         block.radi[l] = radi;
         block.radj[l] = radj;
-        // the block's scatter adds to them once the block is full: fetch them now
-        GC_PREFETCH_WRITE(&f[3 * j]);
-        GC_PREFETCH_WRITE(&torque[3 * j]);
         block.mi[l] = mi;
         block.mj[l] = rmass[j];
         block.fixed_i[l] = maski & freeze_bit;
