@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Does phi_settled fall onto one curve of tau_ramp * K^beta, for a knob K?
 
-    tools/collapse.py --knob gc_Fc --model 4 \\
+    tools/collapse.py --knob gc_Fc [--knob gc_D ...] --model 4 \\
         doc/results/kinetics/fc_results.tsv \\
         doc/results/kinetics/pdamp_results.tsv:pdamp=20,gc_Fc=0.05 \\
         --predict doc/results/kinetics/predict_results.tsv --out DIR
@@ -16,9 +16,11 @@ beta log10(K), and a quadratic in x is fitted to the means; the rms of the
 residuals measures the collapse.  Printed: the best beta, the range of beta
 whose rms^2 stays within se^2 of the best (se: the mean standard error of
 the means, the seed scatter), the rms at beta = 0 (no collapse), and for the
---predict tables (runs not in the fit) each mean against the curve.
+--predict tables (runs not in the fit) each mean against the curve.  With
+several knobs x = log10(tau_ramp) + sum of beta_k log10(K_k), the betas
+scanned together (each range: over the other betas).
 DIR/collapse.png shows the means against x at the best beta, and the rms
-against beta.
+against (the first) beta.
 """
 
 import argparse
@@ -37,6 +39,7 @@ import gc_analysis  # noqa: E402
 import sweep  # noqa: E402
 
 BETAS = np.round(np.arange(-1.0, 4.0001, 0.02), 2)
+BETAS_JOINT = np.round(np.arange(-1.0, 4.0001, 0.05), 2)    # per knob, with several knobs
 DEGREE = 2
 
 
@@ -59,8 +62,9 @@ def same(a, b):
         return a == b
 
 
-def read_means(specs, knob, model):
-    """Seed means {(K, tau_ramp): (mean, se, seeds)} of the model's rows that pass the filters."""
+def read_means(specs, knobs, model):
+    """Seed means {(K_1, ..., tau_ramp): (mean, se, seeds)} of the model's rows that pass the
+    filters."""
     runs = {}
     for spec in specs:
         path, wanted = parse_table(spec)
@@ -74,9 +78,11 @@ def read_means(specs, knob, model):
                 continue
             if not all(same(values[k], v) for k, v in wanted.items()):
                 continue
-            if knob not in values:
-                raise SystemExit(f"collapse: {path} has no {knob}: give it as {path}:{knob}=VALUE")
-            key = (float(values[knob]), float(values["tau_ramp"]))
+            for knob in knobs:
+                if knob not in values:
+                    raise SystemExit(f"collapse: {path} has no {knob}: give it as "
+                                     f"{path}:{knob}=VALUE")
+            key = tuple(float(values[knob]) for knob in knobs) + (float(values["tau_ramp"]),)
             runs.setdefault(key, []).append(float(values["phi_settled"]))
     means = {}
     for key, phis in sorted(runs.items()):
@@ -85,57 +91,72 @@ def read_means(specs, knob, model):
     return means
 
 
-def abscissa(keys, beta):
-    return np.array([math.log10(tau) + beta * math.log10(k) for k, tau in keys])
+def abscissa(keys, betas):
+    return np.array([math.log10(key[-1]) + sum(b * math.log10(k) for b, k in zip(betas, key))
+                     for key in keys])
 
 
-def rms_of(means, beta):
+def rms_of(means, betas):
     keys = list(means)
-    x = abscissa(keys, beta)
+    x = abscissa(keys, betas)
     y = np.array([means[k][0] for k in keys])
     coefficients = np.polyfit(x, y, DEGREE)
     return float(np.sqrt(np.mean((np.polyval(coefficients, x) - y) ** 2))), coefficients
 
 
 def collapse(means):
-    """Best beta, its range, the rms against beta, the fitted curve and the seed scatter."""
+    """Best betas, their ranges, the rms against the first beta, the fitted curve and the
+    seed scatter."""
     if len(means) <= DEGREE + 1:
         raise SystemExit(f"collapse: {len(means)} means are too few for a curve of degree {DEGREE}")
-    if len({k for k, _ in means}) < 2:
-        raise SystemExit("collapse: the tables have one value of the knob only")
-    rms = np.array([rms_of(means, beta)[0] for beta in BETAS])
+    nknobs = len(next(iter(means))) - 1
+    for k in range(nknobs):
+        if len({key[k] for key in means}) < 2:
+            raise SystemExit(f"collapse: the tables have one value of knob {k + 1} only")
+    grid = BETAS if nknobs == 1 else BETAS_JOINT
+    points = np.array(np.meshgrid(*[grid] * nknobs, indexing="ij")).reshape(nknobs, -1).T
+    rms = np.array([rms_of(means, betas)[0] for betas in points])
     best = int(np.argmin(rms))
     errors = [se for _, se, seeds in means.values() if seeds > 1]
     scatter = float(np.mean(errors)) if errors else 0.0
-    inside = BETAS[rms ** 2 <= rms[best] ** 2 + scatter ** 2]
-    return {"beta": float(BETAS[best]), "low": float(inside.min()), "high": float(inside.max()),
-            "rms": float(rms[best]), "rms0": float(rms[BETAS == 0.0][0]), "scatter": scatter,
-            "curve": rms_of(means, BETAS[best])[1], "rms_of_beta": rms}
+    inside = points[rms ** 2 <= rms[best] ** 2 + scatter ** 2]
+    first = {beta: float(rms[points[:, 0] == beta].min()) for beta in grid}
+    return {"betas": [float(b) for b in points[best]], "low": [float(v) for v in inside.min(0)],
+            "high": [float(v) for v in inside.max(0)], "rms": float(rms[best]),
+            "rms0": float(rms[np.all(points == 0.0, axis=1)][0]), "scatter": scatter,
+            "curve": rms_of(means, points[best])[1], "grid": grid,
+            "rms_of_beta": np.array([first[b] for b in grid])}
 
 
-def plot(means, result, knob, predicted, path):
+def describe(knobs, values):
+    return ", ".join(f"{knob} = {value:g}" for knob, value in zip(knobs, values))
+
+
+def plot(means, result, knobs, predicted, path):
     figure, (left, right) = plt.subplots(1, 2, figsize=(10, 3.8))
-    for value in sorted({k for k, _ in means}):
-        keys = [key for key in means if key[0] == value]
-        left.errorbar(abscissa(keys, result["beta"]), [means[k][0] for k in keys],
+    betas = result["betas"]
+    for values in sorted({key[:-1] for key in means}):
+        keys = [key for key in means if key[:-1] == values]
+        left.errorbar(abscissa(keys, betas), [means[k][0] for k in keys],
                       [means[k][1] for k in keys], marker="o", ms=4, capsize=2, ls="",
-                      label=f"{knob} = {value:g}")
-    for value in sorted({k for k, _ in predicted}):
-        keys = [key for key in predicted if key[0] == value]
-        left.errorbar(abscissa(keys, result["beta"]), [predicted[k][0] for k in keys],
+                      label=describe(knobs, values))
+    for values in sorted({key[:-1] for key in predicted}):
+        keys = [key for key in predicted if key[:-1] == values]
+        left.errorbar(abscissa(keys, betas), [predicted[k][0] for k in keys],
                       [predicted[k][1] for k in keys], marker="s", ms=6, mfc="white", capsize=2,
-                      ls="", label=f"{knob} = {value:g}, predicted")
+                      ls="", label=describe(knobs, values) + ", predicted")
     everything = list(means) + list(predicted)
-    x = abscissa(everything, result["beta"])
+    x = abscissa(everything, betas)
     grid = np.linspace(x.min(), x.max(), 100)
     left.plot(grid, np.polyval(result["curve"], grid), "k-", lw=1, label="quadratic fit")
-    left.set_xlabel(f"log10(tau_ramp {knob}^{result['beta']:g})")
+    left.set_xlabel("log10(tau_ramp " + " ".join(f"{k}^{b:g}" for k, b in zip(knobs, betas)) + ")")
     left.set_ylabel("phi_settled")
     left.legend(fontsize="x-small")
-    right.plot(BETAS, result["rms_of_beta"], "k-")
+    right.plot(result["grid"], result["rms_of_beta"], "k-")
     right.axhline(result["scatter"], color="grey", ls=":", label="seed scatter (mean s.e.)")
-    right.axvspan(result["low"], result["high"], color="C0", alpha=0.2, label="range of beta")
-    right.set_xlabel("beta")
+    right.axvspan(result["low"][0], result["high"][0], color="C0", alpha=0.2,
+                  label="range of beta")
+    right.set_xlabel(f"beta of {knobs[0]}")
     right.set_ylabel("rms residual of phi_settled")
     right.set_yscale("log")
     right.legend(fontsize="x-small")
@@ -148,7 +169,8 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("tables", nargs="+", help="TABLE[:NAME=VALUE,...] of the fit")
-    parser.add_argument("--knob", required=True, help="the column K, e.g. gc_Fc")
+    parser.add_argument("--knob", required=True, action="append",
+                        help="a column K, e.g. gc_Fc (repeatable)")
     parser.add_argument("--model", type=int, default=4)
     parser.add_argument("--predict", nargs="*", default=[], help="tables compared, not fitted")
     parser.add_argument("--out", type=pathlib.Path, default=pathlib.Path("."))
@@ -156,15 +178,16 @@ def main(argv=None):
     means = read_means(args.tables, args.knob, args.model)
     result = collapse(means)
     predicted = read_means(args.predict, args.knob, args.model) if args.predict else {}
-    print(f"collapse of model {args.model} on tau_ramp {args.knob}^beta: {len(means)} means, "
-          f"beta = {result['beta']:g} (range {result['low']:g} .. {result['high']:g}), "
-          f"rms {result['rms']:.4f} against {result['rms0']:.4f} at beta 0; "
-          f"seed scatter {result['scatter']:.4f}")
-    for (value, tau), (mean, se, seeds) in predicted.items():
-        x = math.log10(tau) + result["beta"] * math.log10(value)
-        curve = float(np.polyval(result["curve"], x))
-        print(f"  predicted {args.knob} {value:g} tau_ramp {tau:g}: measured {mean:.4f} +- "
-              f"{se:.4f} ({seeds} seeds), curve {curve:.4f}, difference {mean - curve:+.4f}")
+    exponents = ", ".join(f"beta({knob}) = {b:g} (range {lo:g} .. {hi:g})" for knob, b, lo, hi
+                          in zip(args.knob, result["betas"], result["low"], result["high"]))
+    print(f"collapse of model {args.model} on tau_ramp " + " ".join(f"{k}^beta" for k in args.knob)
+          + f": {len(means)} means, {exponents}, rms {result['rms']:.4f} against "
+          f"{result['rms0']:.4f} at beta 0; seed scatter {result['scatter']:.4f}")
+    for key, (mean, se, seeds) in predicted.items():
+        curve = float(np.polyval(result["curve"], abscissa([key], result["betas"])[0]))
+        print(f"  predicted {describe(args.knob, key[:-1])}, tau_ramp {key[-1]:g}: measured "
+              f"{mean:.4f} +- {se:.4f} ({seeds} seeds), curve {curve:.4f}, "
+              f"difference {mean - curve:+.4f}")
     args.out.mkdir(parents=True, exist_ok=True)
     plot(means, result, args.knob, predicted, args.out / "collapse.png")
     return 0

@@ -101,34 +101,47 @@ class CollapseTest(unittest.TestCase):
                                             "--knob", "gc_Fc", "--predict", check,
                                             "--out", str(out)]), 0)
         text = printed.getvalue()
-        self.assertIn("9 means, beta = 2 ", text)
+        self.assertIn("9 means, beta(gc_Fc) = 2 (range", text)
         self.assertIn("seed scatter 0.0010", text)
-        self.assertRegex(text, r"predicted gc_Fc 0.2 tau_ramp 100: measured 0.\d+ \+- 0.0010 "
+        self.assertRegex(text, r"predicted gc_Fc = 0.2, tau_ramp 100: measured 0.\d+ \+- 0.0010 "
                                r"\(2 seeds\), curve 0.\d+, difference [+-]0.000\d")
         self.assertGreater((out / "collapse.png").stat().st_size, 5000)
+
+    def test_two_knobs_are_scanned_together(self):
+        def law(tau, fc, d):
+            x = math.log10(tau * fc ** 2 * d)
+            return 0.3 - 0.05 * x
+
+        for d in (0.005, 0.03):
+            self.table(f"d{d:g}.tsv", lambda tau, fc: law(tau, fc, d), (0.01, 0.05),
+                       (100, 1000, 10000))
+        tables = [str(self.path / f"d{d:g}.tsv") + f":gc_D={d:g}" for d in (0.005, 0.03)]
+        result = collapse.collapse(collapse.read_means(tables, ["gc_Fc", "gc_D"], 4))
+        self.assertEqual(result["betas"], [2.0, 1.0])
+        self.assertLess(result["rms"], 1e-3)
 
     def test_a_knob_that_moves_the_level_does_not_collapse(self):
         def law(tau, fc):
             return 0.5 - 0.05 * math.log10(tau) + 3.0 * fc
 
         means = collapse.read_means([self.table("level.tsv", law, (0.01, 0.03, 0.05),
-                                                (100, 1000, 10000))], "gc_Fc", 4)
+                                                (100, 1000, 10000))], ["gc_Fc"], 4)
         result = collapse.collapse(means)
         self.assertGreater(result["rms"], 10 * result["scatter"])
 
     def test_filters_and_missing_columns_are_reported(self):
         table = self.table("t.tsv", lambda tau, fc: 0.4, (0.01,), (100, 1000), column=False)
         with self.assertRaisesRegex(SystemExit, "has no gc_Fc: give it as"):
-            collapse.read_means([table], "gc_Fc", 4)
+            collapse.read_means([table], ["gc_Fc"], 4)
         with self.assertRaisesRegex(SystemExit, "is not NAME=VALUE"):
-            collapse.read_means([table + ":gc_Fc"], "gc_Fc", 4)
-        self.assertEqual(collapse.read_means([table + ":gc_Fc=0.01,gc_fncrit=net"], "gc_Fc", 4),
+            collapse.read_means([table + ":gc_Fc"], ["gc_Fc"], 4)
+        self.assertEqual(collapse.read_means([table + ":gc_Fc=0.01,gc_fncrit=net"], ["gc_Fc"], 4),
                          {})
-        with self.assertRaisesRegex(SystemExit, "one value of the knob only"):
+        with self.assertRaisesRegex(SystemExit, "one value of knob 1 only"):
             collapse.collapse(collapse.read_means([table + ":gc_Fc=0.01"] * 1 +
                                                   [self.table("u.tsv", lambda tau, fc: 0.3,
                                                               (0.01,), (1e4, 1e5))],
-                                                  "gc_Fc", 4))
+                                                  ["gc_Fc"], 4))
 
 
 class FitTest(unittest.TestCase):
