@@ -25,6 +25,7 @@ import plots  # noqa: E402
 import sensitivity  # noqa: E402
 import stiffness_dt  # noqa: E402
 import sweep  # noqa: E402
+import tradeoff  # noqa: E402
 
 PAPER = gc_analysis.PAPER_MODEL4
 
@@ -142,6 +143,35 @@ class CollapseTest(unittest.TestCase):
                                                   [self.table("u.tsv", lambda tau, fc: 0.3,
                                                               (0.01,), (1e4, 1e5))],
                                                   ["gc_Fc"], 4))
+
+
+class TradeoffTest(unittest.TestCase):
+    """tools/tradeoff.py on a made-up table of tools/kinetics.py."""
+
+    def test_errors_of_each_set_against_the_paper(self):
+        taus = (100.0, 1000.0, 10000.0)
+        rows = ["model\ttau_ramp\tgrid\tphi\tsettled"]
+        for tau, bump in zip(taus, (0.0, 0.01, -0.005)):    # set A: the paper's law + bump
+            rows.append(f"4\t{tau:g}\tgc_fncrit=elastic,gc_Fc=0.1\t"
+                        f"{tradeoff.paper_model4(tau) + bump:.6f}\tyes")
+        for tau, phi in zip(taus, (0.53, 0.525, 0.52)):
+            rows.append(f"3\t{tau:g}\tgc_fncrit=elastic,gc_Fc=0.1\t{phi}\tyes")
+        for model, settled in ((4, "yes"), (3, "no")):    # set B: one entry did not settle
+            for tau in taus:
+                rows.append(f"{model}\t{tau:g}\tpdamp=20\t0.4\t{settled}")
+        rows.append("4\t100\tonly_model4=1\t0.4\tyes")    # no model 3: left out
+        with tempfile.TemporaryDirectory() as tmp:
+            table = pathlib.Path(tmp) / "table.tsv"
+            table.write_text("\n".join(rows) + "\n")
+            with contextlib.redirect_stdout(io.StringIO()) as printed:
+                self.assertEqual(tradeoff.main([str(table), "--out", tmp]), 0)
+            self.assertGreater((pathlib.Path(tmp) / "tradeoff.png").stat().st_size, 5000)
+        lines = printed.getvalue().splitlines()
+        self.assertEqual(len(lines), 2)
+        # model 3 error: the change 0.01 over the allowed 0.015, scaled to 0.02
+        self.assertRegex(lines[0], r"^gc_Fc=0.1: model 4 error 0.010, model 3 error 0.013 ")
+        self.assertTrue(lines[1].startswith("pdamp=20: ") and lines[1].endswith("not all settled"))
+        self.assertAlmostEqual(tradeoff.paper_model4(100.0), 0.435, places=3)
 
 
 class FitTest(unittest.TestCase):

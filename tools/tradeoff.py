@@ -1,0 +1,123 @@
+#!/usr/bin/python3
+"""How far each parameter set is from the paper, for model 4 and for model 3.
+
+    tools/tradeoff.py doc/results/kinetics/table.tsv --out DIR
+
+reads the table of tools/kinetics.py (seed means per model, tau_ramp and
+grid point, with whether the entry settled).  A set is one grid point; for
+each set with both models at the same tau_ramp values:
+
+- model 4 error: the largest |phi_settled - paper's law| over tau_ramp
+  (Nan & Hoy's fit: 0.435, 0.434, 0.424 at tau_ramp 1e2, 1e3, 1e4), the
+  order of weight (a) of the calibration;
+- model 3 error: the larger of the largest |phi_settled - MODEL3_TARGET| and
+  the change of phi_settled from the shortest to the longest ramp over
+  MODEL3_CHANGE (allowed: 0.015), scaled to the same 0.02 tolerance: (b).
+
+Prints one line per set (sorted by the model-4 error) and writes
+DIR/tradeoff.png: model-3 error against model-4 error, one point per set,
+with the tolerances of the calibration; a set with an entry that did not
+settle is drawn open and marked in the list (its numbers do not count).
+"""
+
+import argparse
+import pathlib
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import gc_analysis  # noqa: E402
+
+TOLERANCE = 0.02                 # of phi_settled, models 3 and 4
+MODEL3_TARGET = 0.52             # the paper's model 3, about
+MODEL3_CHANGE = 0.015            # allowed change of model 3 from 1e2 to 1e4
+
+
+def paper_model4(tau):
+    law = gc_analysis.PAPER_MODEL4
+    return float(gc_analysis.settling_law(tau, law["phi_inf"], law["A"], law["B"],
+                                          law["tau_slow"]))
+
+
+def read_sets(path):
+    """{grid: {model: {tau_ramp: (phi, settled)}}} from a table of tools/kinetics.py."""
+    lines = pathlib.Path(path).read_text().splitlines()
+    header = lines[0].split("\t")
+    sets = {}
+    for line in lines[1:]:
+        entry = dict(zip(header, line.split("\t")))
+        models = sets.setdefault(entry["grid"], {})
+        models.setdefault(int(entry["model"]), {})[float(entry["tau_ramp"])] = (
+            float(entry["phi"]), entry["settled"] == "yes")
+    return sets
+
+
+def errors(models):
+    """(model-4 error, model-3 error, settled, the mean curves) of a set with both models at
+    the same tau_ramp values, else None."""
+    if 3 not in models or 4 not in models or set(models[3]) != set(models[4]):
+        return None
+    if len(models[4]) < 2:
+        return None
+    means = {m: {tau: phi for tau, (phi, _) in curve.items()} for m, curve in models.items()}
+    settled = all(ok for m in (3, 4) for _, ok in models[m].values())
+    taus = sorted(means[4])
+    error4 = max(abs(means[4][tau] - paper_model4(tau)) for tau in taus)
+    level3 = max(abs(means[3][tau] - MODEL3_TARGET) for tau in taus)
+    change3 = abs(means[3][taus[-1]] - means[3][taus[0]]) / MODEL3_CHANGE * TOLERANCE
+    return error4, max(level3, change3), settled, means
+
+
+def label(grid):
+    return ",".join(part for part in grid.split(",") if not part.startswith("gc_fncrit")) or grid
+
+
+def plot(results, path):
+    figure, axis = plt.subplots(figsize=(7, 5))
+    for grid, (error4, error3, settled, _) in results:
+        axis.plot(error4, error3, "o", ms=5, mfc=None if settled else "white")
+        axis.annotate(label(grid), (error4, error3), fontsize="xx-small",
+                      xytext=(3, 3), textcoords="offset points")
+    axis.axhline(TOLERANCE, color="green", ls=":", lw=1)
+    axis.axvline(TOLERANCE, color="green", ls=":", lw=1, label=f"tolerance {TOLERANCE}")
+    axis.set_xlabel("model 4: largest |phi_settled - paper's law| over tau_ramp")
+    axis.set_ylabel(f"model 3: level (|phi - {MODEL3_TARGET}|) or change, scaled")
+    axis.set_xlim(left=0)
+    axis.set_ylim(bottom=0)
+    axis.legend(fontsize="x-small")
+    figure.tight_layout()
+    figure.savefig(path, dpi=110)
+    plt.close(figure)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("table", type=pathlib.Path, help="table.tsv of tools/kinetics.py")
+    parser.add_argument("--out", type=pathlib.Path, default=pathlib.Path("."))
+    args = parser.parse_args(argv)
+    results = []
+    for grid, models in read_sets(args.table).items():
+        found = errors(models)
+        if found is not None:
+            results.append((grid, found))
+    if not results:
+        raise SystemExit("tradeoff: no set has both models at the same tau_ramp values")
+    results.sort(key=lambda item: item[1][0])
+    for grid, (error4, error3, settled, means) in results:
+        curves = "; ".join(f"model {m}: " + " / ".join(f"{means[m][t]:.3f}" for t in sorted(means[m]))
+                           for m in (4, 3))
+        print(f"{label(grid)}: model 4 error {error4:.3f}, model 3 error {error3:.3f} ({curves})"
+              + ("" if settled else "; not all settled"))
+    args.out.mkdir(parents=True, exist_ok=True)
+    plot(results, args.out / "tradeoff.png")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
