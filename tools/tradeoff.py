@@ -89,7 +89,7 @@ def plot(results, path):
     axis.set_ylabel(f"model 3: level (|phi - {MODEL3_TARGET}|) or change, scaled")
     axis.set_xlim(left=0)
     axis.set_ylim(bottom=0)
-    axis.legend(fontsize="x-small")
+    axis.legend(fontsize="x-small", loc="upper left")
     figure.tight_layout()
     figure.savefig(path, dpi=110)
     plt.close(figure)
