@@ -96,7 +96,8 @@ def abscissa(keys, betas):
                      for key in keys])
 
 
-def rms_of(means, betas):
+def fit(means, betas):
+    """(rms residual, coefficients) of the quadratic in x through the means."""
     keys = list(means)
     x = abscissa(keys, betas)
     y = np.array([means[k][0] for k in keys])
@@ -115,7 +116,8 @@ def collapse(means):
             raise SystemExit(f"collapse: the tables have one value of knob {k + 1} only")
     grid = BETAS if nknobs == 1 else BETAS_JOINT
     points = np.array(np.meshgrid(*[grid] * nknobs, indexing="ij")).reshape(nknobs, -1).T
-    rms = np.array([rms_of(means, betas)[0] for betas in points])
+    fits = [fit(means, betas) for betas in points]
+    rms = np.array([residual for residual, _ in fits])
     best = int(np.argmin(rms))
     errors = [se for _, se, seeds in means.values() if seeds > 1]
     scatter = float(np.mean(errors)) if errors else 0.0
@@ -124,7 +126,7 @@ def collapse(means):
     return {"betas": [float(b) for b in points[best]], "low": [float(v) for v in inside.min(0)],
             "high": [float(v) for v in inside.max(0)], "rms": float(rms[best]),
             "rms0": float(rms[np.all(points == 0.0, axis=1)][0]), "scatter": scatter,
-            "curve": rms_of(means, points[best])[1], "grid": grid,
+            "curve": fits[best][1], "grid": grid,
             "rms_of_beta": np.array([first[b] for b in grid])}
 
 

@@ -210,6 +210,12 @@ def settling_law(tau, phi_inf, amplitude, b, tau_slow):
     return phi_inf + amplitude / (1.0 + b * np.log1p(np.asarray(tau, dtype=float) / tau_slow))
 
 
+def paper_model4_law(tau):
+    """Nan & Hoy's fit of their model 4: phi_settled at tau_ramp tau (array or number)."""
+    law = PAPER_MODEL4
+    return settling_law(tau, law["phi_inf"], law["A"], law["B"], law["tau_slow"])
+
+
 def fit_settling(tau, phi, phi_inf=None, sigma=None):
     """Fit the settling law to phi_settled(tau_ramp), or to phi(taps) (Knight's
     law for tapping, the same form with A < 0: phi rises towards phi_inf).

@@ -165,9 +165,8 @@ def plot(entries, path):
         if model == 4:
             tau = np.geomspace(min(e["tau_ramp"] for e in ours),
                                max(e["tau_ramp"] for e in ours), 100)
-            law = gc_analysis.settling_law(tau, *(gc_analysis.PAPER_MODEL4[k]
-                                                  for k in ("phi_inf", "A", "B", "tau_slow")))
-            axes[row][0].plot(tau, law, "k--", lw=1, label="Nan & Hoy's law")
+            axes[row][0].plot(tau, gc_analysis.paper_model4_law(tau), "k--", lw=1,
+                              label="Nan & Hoy's law")
         axes[row][0].set_xlabel("tau_ramp")
         axes[row][1].set_xlabel(f"t_collapse: time to phi = {COLLAPSED}")
         for axis in axes[row]:

@@ -153,7 +153,7 @@ class TradeoffTest(unittest.TestCase):
         rows = ["model\ttau_ramp\tgrid\tphi\tsettled"]
         for tau, bump in zip(taus, (0.0, 0.01, -0.005)):    # set A: the paper's law + bump
             rows.append(f"4\t{tau:g}\tgc_fncrit=elastic,gc_Fc=0.1\t"
-                        f"{tradeoff.paper_model4(tau) + bump:.6f}\tyes")
+                        f"{gc_analysis.paper_model4_law(tau) + bump:.6f}\tyes")
         for tau, phi in zip(taus, (0.53, 0.525, 0.52)):
             rows.append(f"3\t{tau:g}\tgc_fncrit=elastic,gc_Fc=0.1\t{phi}\tyes")
         for model, settled in ((4, "yes"), (3, "no")):    # set B: one entry did not settle
@@ -171,7 +171,7 @@ class TradeoffTest(unittest.TestCase):
         # model 3 error: the change 0.01 over the allowed 0.015, scaled to 0.02
         self.assertRegex(lines[0], r"^gc_Fc=0.1: model 4 error 0.010, model 3 error 0.013 ")
         self.assertTrue(lines[1].startswith("pdamp=20: ") and lines[1].endswith("not all settled"))
-        self.assertAlmostEqual(tradeoff.paper_model4(100.0), 0.435, places=3)
+        self.assertAlmostEqual(gc_analysis.paper_model4_law(100.0), 0.435, places=3)
 
 
 class FitTest(unittest.TestCase):

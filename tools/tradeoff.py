@@ -32,42 +32,33 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import gc_analysis  # noqa: E402
+import sweep  # noqa: E402
 
 TOLERANCE = 0.02                 # of phi_settled, models 3 and 4
 MODEL3_TARGET = 0.52             # the paper's model 3, about
 MODEL3_CHANGE = 0.015            # allowed change of model 3 from 1e2 to 1e4
 
 
-def paper_model4(tau):
-    law = gc_analysis.PAPER_MODEL4
-    return float(gc_analysis.settling_law(tau, law["phi_inf"], law["A"], law["B"],
-                                          law["tau_slow"]))
-
-
 def read_sets(path):
     """{grid: {model: {tau_ramp: (phi, settled)}}} from a table of tools/kinetics.py."""
-    lines = pathlib.Path(path).read_text().splitlines()
-    header = lines[0].split("\t")
     sets = {}
-    for line in lines[1:]:
-        entry = dict(zip(header, line.split("\t")))
-        models = sets.setdefault(entry["grid"], {})
-        models.setdefault(int(entry["model"]), {})[float(entry["tau_ramp"])] = (
-            float(entry["phi"]), entry["settled"] == "yes")
+    for entry in sweep.read_rows(path):
+        models = sets.setdefault(str(entry["grid"]), {})
+        models.setdefault(int(entry["model"]), {})[entry["tau_ramp"]] = (
+            entry["phi"], entry["settled"] == "yes")
     return sets
 
 
 def errors(models):
     """(model-4 error, model-3 error, settled, the mean curves) of a set with both models at
     the same tau_ramp values, else None."""
-    if 3 not in models or 4 not in models or set(models[3]) != set(models[4]):
-        return None
-    if len(models[4]) < 2:
+    if 3 not in models or 4 not in models or set(models[3]) != set(models[4]) \
+            or len(models[4]) < 2:
         return None
     means = {m: {tau: phi for tau, (phi, _) in curve.items()} for m, curve in models.items()}
     settled = all(ok for m in (3, 4) for _, ok in models[m].values())
     taus = sorted(means[4])
-    error4 = max(abs(means[4][tau] - paper_model4(tau)) for tau in taus)
+    error4 = max(abs(means[4][tau] - gc_analysis.paper_model4_law(tau)) for tau in taus)
     level3 = max(abs(means[3][tau] - MODEL3_TARGET) for tau in taus)
     change3 = abs(means[3][taus[-1]] - means[3][taus[0]]) / MODEL3_CHANGE * TOLERANCE
     return error4, max(level3, change3), settled, means
