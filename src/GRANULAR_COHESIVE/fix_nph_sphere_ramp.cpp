@@ -90,10 +90,7 @@ FixNPHSphereRamp::FixNPHSphereRamp(LAMMPS *lmp, RampArgs &&ramp) :
   }
 
   if (!std::isnan(pdamp_unloaded)) {
-    double final_pressure = 0.0;
-    for (int i = 0; i < 3; i++)
-      if (p_flag[i]) final_pressure += ramp_stop[i];
-    if (!(final_pressure > 0.0))
+    if (!(final_pressure() > 0.0))
       error->all(FLERR, "Fix nph/sphere/ramp pdamp_unloaded needs a positive final pressure");
     for (int i = 0; i < 6; i++)
       if (p_flag[i] && pdamp_unloaded > 1.0 / p_freq[i])
@@ -176,20 +173,30 @@ void FixNPHSphereRamp::set_ramp_target()
 }
 
 /* ----------------------------------------------------------------------
+   the sum of P_stop over the barostatted diagonal components
+------------------------------------------------------------------------- */
+
+double FixNPHSphereRamp::final_pressure() const
+{
+  double sum = 0.0;
+  for (int i = 0; i < 3; i++)
+    if (p_flag[i]) sum += ramp_stop[i];
+  return sum;
+}
+
+/* ----------------------------------------------------------------------
    the load: the largest fraction of the final hydrostatic pressure that the
    measured pressure (fix nh's p_current, of the last step) has reached
 ------------------------------------------------------------------------- */
 
 void FixNPHSphereRamp::follow_load()
 {
-  double carried = 0.0, final_pressure = 0.0;
+  const double final_sum = final_pressure();
+  if (!(final_sum > 0.0)) return;
+  double carried = 0.0;
   for (int i = 0; i < 3; i++)
-    if (p_flag[i]) {
-      carried += p_current[i];
-      final_pressure += ramp_stop[i];
-    }
-  if (final_pressure > 0.0)
-    load_carried = std::max(load_carried, std::min(1.0, carried / final_pressure));
+    if (p_flag[i]) carried += p_current[i];
+  load_carried = std::max(load_carried, std::min(1.0, carried / final_sum));
 }
 
 /* ----------------------------------------------------------------------

@@ -50,6 +50,7 @@ class FixNPHSphereRamp : public FixNPHSphere {
 
   void find_target_variable();
   void report_target();
+  double final_pressure() const;
   void follow_load();
   void set_barostat_masses(bool keep_momentum);
 
