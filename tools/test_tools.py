@@ -159,18 +159,27 @@ class TradeoffTest(unittest.TestCase):
         for model, settled in ((4, "yes"), (3, "no")):    # set B: one entry did not settle
             for tau in taus:
                 rows.append(f"{model}\t{tau:g}\tpdamp=20\t0.4\t{settled}")
+        for model, phi in ((4, 0.45), (3, 0.50)):    # set C, the default: another convention
+            for tau in taus:
+                rows.append(f"{model}\t{tau:g}\tgc_fncrit=net,gc_Fc=0.3\t{phi}\tyes")
         rows.append("4\t100\tonly_model4=1\t0.4\tyes")    # no model 3: left out
         with tempfile.TemporaryDirectory() as tmp:
             table = pathlib.Path(tmp) / "table.tsv"
             table.write_text("\n".join(rows) + "\n")
             with contextlib.redirect_stdout(io.StringIO()) as printed:
-                self.assertEqual(tradeoff.main([str(table), "--out", tmp]), 0)
+                self.assertEqual(tradeoff.main([str(table), "--default", "gc_fncrit=net,gc_Fc=0.3",
+                                                "--out", tmp]), 0)
             self.assertGreater((pathlib.Path(tmp) / "tradeoff.png").stat().st_size, 5000)
+            with self.assertRaisesRegex(SystemExit, "--default only_model4=1: no such set"):
+                tradeoff.main([str(table), "--default", "only_model4=1", "--out", tmp])
         lines = printed.getvalue().splitlines()
-        self.assertEqual(len(lines), 2)
+        self.assertEqual(len(lines), 3)
         # model 3 error: the change 0.01 over the allowed 0.015, scaled to 0.02
         self.assertRegex(lines[0], r"^gc_Fc=0.1: model 4 error 0.010, model 3 error 0.013 ")
-        self.assertTrue(lines[1].startswith("pdamp=20: ") and lines[1].endswith("not all settled"))
+        # model 4: 0.45 against 0.424 at 1e4; model 3: 0.02 below 0.52, no change
+        self.assertRegex(lines[1], r"^gc_fncrit=net,gc_Fc=0.3: model 4 error 0.026, "
+                         r"model 3 error 0.020 .*; default set$")
+        self.assertTrue(lines[2].startswith("pdamp=20: ") and lines[2].endswith("not all settled"))
         self.assertAlmostEqual(gc_analysis.paper_model4_law(100.0), 0.435, places=3)
 
 

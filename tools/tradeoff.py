@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """How far each parameter set is from the paper, for model 4 and for model 3.
 
-    tools/tradeoff.py doc/results/kinetics/table.tsv --out DIR
+    tools/tradeoff.py doc/results/kinetics/table.tsv [--default GRID] --out DIR
 
 reads the table of tools/kinetics.py (seed means per model, tau_ramp and
 grid point, with whether the entry settled).  A set is one grid point; for
@@ -18,6 +18,10 @@ Prints one line per set (sorted by the model-4 error) and writes
 DIR/tradeoff.png: model-3 error against model-4 error, one point per set,
 with the tolerances of the calibration; a set with an entry that did not
 settle is drawn open and marked in the list (its numbers do not count).
+--default GRID names the grid point that is the package's default set: it
+is drawn as a star and marked "default set" in the list.  Labels leave out
+gc_fncrit=elastic, the convention of the kinetics study; other conventions
+are named.
 """
 
 import argparse
@@ -65,14 +69,16 @@ def errors(models):
 
 
 def label(grid):
-    return ",".join(part for part in grid.split(",") if not part.startswith("gc_fncrit")) or grid
+    return ",".join(part for part in grid.split(",") if part != "gc_fncrit=elastic") or grid
 
 
-def plot(results, path):
+def plot(results, path, default=None):
     figure, axis = plt.subplots(figsize=(7, 5))
     for grid, (error4, error3, settled, _) in results:
-        axis.plot(error4, error3, "o", ms=5, mfc=None if settled else "white")
-        axis.annotate(label(grid), (error4, error3), fontsize="xx-small",
+        marker, size = ("*", 11) if grid == default else ("o", 5)
+        axis.plot(error4, error3, marker, ms=size, mfc=None if settled else "white")
+        text = label(grid) + (" (default set)" if grid == default else "")
+        axis.annotate(text, (error4, error3), fontsize="xx-small",
                       xytext=(3, 3), textcoords="offset points")
     axis.axhline(TOLERANCE, color="green", ls=":", lw=1)
     axis.axvline(TOLERANCE, color="green", ls=":", lw=1, label=f"tolerance {TOLERANCE}")
@@ -90,6 +96,8 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("table", type=pathlib.Path, help="table.tsv of tools/kinetics.py")
+    parser.add_argument("--default", metavar="GRID",
+                        help="the grid point of the package's default set (its grid column)")
     parser.add_argument("--out", type=pathlib.Path, default=pathlib.Path("."))
     args = parser.parse_args(argv)
     results = []
@@ -99,14 +107,18 @@ def main(argv=None):
             results.append((grid, found))
     if not results:
         raise SystemExit("tradeoff: no set has both models at the same tau_ramp values")
+    if args.default is not None and args.default not in dict(results):
+        raise SystemExit(f"tradeoff: --default {args.default}: no such set with both models "
+                         "in the table")
     results.sort(key=lambda item: item[1][0])
     for grid, (error4, error3, settled, means) in results:
         curves = "; ".join(f"model {m}: " + " / ".join(f"{means[m][t]:.3f}" for t in sorted(means[m]))
                            for m in (4, 3))
         print(f"{label(grid)}: model 4 error {error4:.3f}, model 3 error {error3:.3f} ({curves})"
-              + ("" if settled else "; not all settled"))
+              + ("" if settled else "; not all settled")
+              + ("; default set" if grid == args.default else ""))
     args.out.mkdir(parents=True, exist_ok=True)
-    plot(results, args.out / "tradeoff.png")
+    plot(results, args.out / "tradeoff.png", args.default)
     return 0
 
 
