@@ -50,6 +50,10 @@ COMPRESSED = 0.3     # phi whose arrival time measures how fast the gas was comp
 VARIABLE = re.compile(r"^variable\s+(\S+)\s+index\s+(\S+)")
 
 
+# in.settle variables whose negative default means the parameter set's value
+FROM_PARAMETER_SET = {"hold": "gc_hold", "pdamp": "gc_pdamp"}
+
+
 def base_values(model, overrides):
     """The index variables of in.settle and the model's parameter set, with overrides.
 
@@ -77,7 +81,12 @@ def base_values(model, overrides):
             return f"{eval(python, {'__builtins__': {}}):.15g}"  # numbers and operators only
         return text
 
-    return {name: value(name) for name in values}
+    resolved = {name: value(name) for name in values}
+    # in.settle's "< 0: the parameter set's" variables
+    for name, chosen in FROM_PARAMETER_SET.items():
+        if float(resolved[name]) < 0:
+            resolved[name] = resolved[chosen]
+    return resolved
 
 
 def knob_values(knob, base):

@@ -707,6 +707,11 @@ class SweepAndPlotsTest(unittest.TestCase):
         self.assertEqual(next(r for r in rst if "convention" in r).split()[-4], "-")   # model 3
         self.assertEqual(sensitivity.knob_values("gc_kr", sensitivity.base_values(
             4, {"gc_kt": "100"})["gc_kr"]), ["30", "300"])
+        # in.settle's pdamp and hold default to the parameter set's
+        self.assertEqual(sensitivity.base_values(3, {})["pdamp"], "63.2456")
+        self.assertEqual(sensitivity.base_values(4, {})["pdamp"], "20.0")
+        self.assertEqual(sensitivity.base_values(1, {})["hold"], "3000.0")
+        self.assertEqual(sensitivity.base_values(1, {"pdamp": "5"})["pdamp"], "5")
 
     def test_plots_of_one_run(self):
         write_table(self.path / "settle.dat")
