@@ -22,8 +22,10 @@ variable        gc_dtscale index 1.0
 variable        gc_dt    index $(0.01*v_gc_dtscale/v_gc_kscale^(1.0/3.0):%.15g)
 # the hold in.settle uses unless -var hold
 variable        gc_hold  index 1000.0
-# the barostat damping time in.settle uses unless -var pdamp
-variable        gc_pdamp index 20.0
+# the cohesionless packing rings under a lighter barostat after short
+# ramps (fix nh mass (N+1) ptemp pdamp^2): the barostat damping time
+# in.settle uses unless -var pdamp
+variable        gc_pdamp index 63.2456
 variable        gc_kn    index $(1000.0*v_gc_kscale:%.15g)
 variable        gc_damp  index $(5.0*v_gc_kscale^(2.0/3.0):%.15g)
 variable        gc_kt    index $(285.7*v_gc_kscale^(2.0/3.0):%.15g)

@@ -711,6 +711,7 @@ class SweepAndPlotsTest(unittest.TestCase):
         self.assertEqual(sensitivity.base_values(3, {})["pdamp"], "63.2456")
         self.assertEqual(sensitivity.base_values(4, {})["pdamp"], "20.0")
         self.assertEqual(sensitivity.base_values(1, {})["hold"], "3000.0")
+        self.assertEqual(sensitivity.base_values(2, {})["pdamp"], "63.2456")
         self.assertEqual(sensitivity.base_values(1, {"pdamp": "5"})["pdamp"], "5")
 
     def test_plots_of_one_run(self):
