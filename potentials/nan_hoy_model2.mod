@@ -12,11 +12,12 @@
 # at its characteristic load (F_c, or P_targ d^2 without cohesion) and only
 # makes it slower by gc_kscale^(-1/3); gc_dt, the suggested time step, is
 # 0.01 gc_dtscale gc_kscale^(-1/3).
-# gc_fast 1: dt 4 times the reference's (gc_dtscale 4), within 0.003 of it at
-# tau_ramp 100, 1000 and 1e4 (doc/Speed_benchmarks.rst); softer grains (k_n
-# 100) passed at 100 and 1000 but settle 0.009 denser at 1e4
+# gc_fast 1: dt twice the reference's (gc_dtscale 2), within 0.002 of it at
+# tau_ramp 100, 1000 and 1e4 with the barostat gc_pdamp (doc/Speed_benchmarks.rst);
+# 4 times was within 0.003 with pdamp 20 but settles 0.006 denser at 1e4 with
+# it; softer grains (k_n 100) settle 0.009 denser at 1e4
 variable        gc_fast  index 0
-if "${gc_fast} == 1" then "variable gc_dtscale index 4"
+if "${gc_fast} == 1" then "variable gc_dtscale index 2"
 variable        gc_kscale index 3.0
 variable        gc_dtscale index 1.0
 variable        gc_dt    index $(0.01*v_gc_dtscale/v_gc_kscale^(1.0/3.0):%.15g)
