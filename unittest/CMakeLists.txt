@@ -180,11 +180,13 @@ if(BUILD_MPI)
   endforeach()
 endif()
 # a run with restart files, then a second one continued from the first file
+# (newton off, as bin/settle runs on several ranks)
 add_example_test(settling_restart ${np} ${GC_EXAMPLES}/settling/in.settle
-  "settled: model 4 n 300 tau_ramp 30 phi = 0[.][1-7]" ${GC_SETTLE_SHORT} -var nrestart 2000)
+  "settled: model 4 n 300 tau_ramp 30 phi = 0[.][1-7]" ${GC_SETTLE_SHORT} -var nrestart 2000
+  -var newton off)
 add_followup_example_test(settling_resume settling_restart ${np} ${GC_EXAMPLES}/settling/in.settle
   "read_restart.*\n(.*\n)*settled: model 4 n 300 tau_ramp 30 phi = 0[.][1-7]" ${GC_SETTLE_SHORT}
-  -var nrestart 2000 -var resume 2000)
+  -var nrestart 2000 -var resume 2000 -var newton off)
 # a short pour into a small box, then three taps of the bed it wrote with a
 # restart file after each, then the last two again from the first file
 add_example_test(pouring ${np} ${GC_EXAMPLES}/pouring/in.pour
