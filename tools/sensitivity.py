@@ -82,7 +82,6 @@ def base_values(model, overrides):
         return text
 
     resolved = {name: value(name) for name in values}
-    # in.settle's "< 0: the parameter set's" variables
     for name, chosen in FROM_PARAMETER_SET.items():
         if float(resolved[name]) < 0:
             resolved[name] = resolved[chosen]
