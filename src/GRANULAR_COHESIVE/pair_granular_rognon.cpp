@@ -34,6 +34,7 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -837,72 +838,80 @@ void PairGranularRognon::eval()
       }
     }
 
-    // pass 2: forces of the interacting pairs
-    for (int kk = 0; kk < nlisted; kk++) {
-      const int jj = listed[kk];
-      int j = jlist[jj];
-      // special bits are rare in granular systems: test them before the table
-      if (sbmask(j) && (special_lj[sbmask(j)] == 0.0)) continue;
-      j &= NEIGHMASK;
+    // pass 2: forces of the interacting pairs; the choice of path is made
+    // per atom, so that each loop keeps its own values in registers
+    auto pass2 = [&](auto to_blocks) {
+      for (int kk = 0; kk < nlisted; kk++) {
+        const int jj = listed[kk];
+        int j = jlist[jj];
+        // special bits are rare in granular systems: test them before the table
+        if (sbmask(j) && (special_lj[sbmask(j)] == 0.0)) continue;
+        j &= NEIGHMASK;
 
-      const double *g = &geometry[4 * kk];
-      const double del[3] = {g[0], g[1], g[2]};
-      const double rsq = g[3];
-      const double radj = radius[j];
-      const double radsum = radi + radj;
-      const Param &p = parami[type[j]];
-      const bool gap = COHESION && (rsq >= radsum * radsum);
-      double *history = HISTORY ? &allhistory[RECORD * jj] : nullptr;
-      if (HISTORY && !gap) touch[jj] = 1;
+        const double *g = &geometry[4 * kk];
+        const double del[3] = {g[0], g[1], g[2]};
+        const double rsq = g[3];
+        const double radj = radius[j];
+        const double radsum = radi + radj;
+        const Param &p = parami[type[j]];
+        const bool gap = COHESION && (rsq >= radsum * radsum);
+        double *history = HISTORY ? &allhistory[RECORD * jj] : nullptr;
+        if (HISTORY && !gap) touch[jj] = 1;
 
-      if (!blocks) {
-        if (gap) {
-          add_gap_pair(i, j, p, del, rsq);
+        if constexpr (!decltype(to_blocks)::value) {
+          if (gap) {
+            add_gap_pair(i, j, p, del, rsq);
+            continue;
+          }
+          Contact c;
+          touching_contact<COHESION>(
+              i, j, p, del, rsq, radi, radj,
+              reduced_mass(mi, rmass[j], maski & freeze_bit, mask[j] & freeze_bit), vi, &v[3 * j],
+              c);
+          ContactForces out;
+          contact_forces<SLIDING, ROLLING, TWISTING>(p, c, radi, radj, wi, &omega[3 * j], history,
+                                                     springs, timestep, history_update, out);
+          add_touching_pair(i, j, p, del, out, c.a, c.delta);
           continue;
         }
-        Contact c;
-        touching_contact<COHESION>(
-            i, j, p, del, rsq, radi, radj,
-            reduced_mass(mi, rmass[j], maski & freeze_bit, mask[j] & freeze_bit), vi, &v[3 * j], c);
-        ContactForces out;
-        contact_forces<SLIDING, ROLLING, TWISTING>(p, c, radi, radj, wi, &omega[3 * j], history,
-                                                   springs, timestep, history_update, out);
-        add_touching_pair(i, j, p, del, out, c.a, c.delta);
-        continue;
-      }
 
-      BlockEntry &entry = queue[nqueued++];
-      entry.i = i;
-      entry.j = j;
-      if (gap) {
-        entry.lane = -1;
-        entry.law = static_cast<int>(&p - laws);
-        for (int d = 0; d < 3; d++) entry.del[d] = del[d];
-        entry.rsq = rsq;
-      } else {
-        if (rsq == 0.0) coincident_centres(i, j);
-        const int l = nlanes++;
-        entry.lane = l;
-        entry.history = history;
-        block.law[l] = shared_laws[&p - laws];
-        mixed_laws |= (block.law[l] != block.law[0]);
-        block.rsq[l] = rsq;
-        block.radi[l] = radi;
-        block.radj[l] = radj;
-        block.mi[l] = mi;
-        block.mj[l] = rmass[j];
-        block.fixed_i[l] = maski & freeze_bit;
-        block.fixed_j[l] = mask[j] & freeze_bit;
-        for (int d = 0; d < 3; d++) {
-          block.del[d][l] = del[d];
-          block.vr[d][l] = vi[d] - v[3 * j + d];
-          block.wi[d][l] = wi[d];
-          block.wj[d][l] = omega[3 * j + d];
+        BlockEntry &entry = queue[nqueued++];
+        entry.i = i;
+        entry.j = j;
+        if (gap) {
+          entry.lane = -1;
+          entry.law = static_cast<int>(&p - laws);
+          for (int d = 0; d < 3; d++) entry.del[d] = del[d];
+          entry.rsq = rsq;
+        } else {
+          if (rsq == 0.0) coincident_centres(i, j);
+          const int l = nlanes++;
+          entry.lane = l;
+          entry.history = history;
+          block.law[l] = shared_laws[&p - laws];
+          mixed_laws |= (block.law[l] != block.law[0]);
+          block.rsq[l] = rsq;
+          block.radi[l] = radi;
+          block.radj[l] = radj;
+          block.mi[l] = mi;
+          block.mj[l] = rmass[j];
+          block.fixed_i[l] = maski & freeze_bit;
+          block.fixed_j[l] = mask[j] & freeze_bit;
+          for (int d = 0; d < 3; d++) {
+            block.del[d][l] = del[d];
+            block.vr[d][l] = vi[d] - v[3 * j + d];
+            block.wi[d][l] = wi[d];
+            block.wj[d][l] = omega[3 * j + d];
+          }
+          for (int k = 0; k < RECORD; k++) block.history[k][l] = history[k];
         }
-        for (int k = 0; k < RECORD; k++) block.history[k][l] = history[k];
+        if ((nlanes == ContactBlock::SIZE) || (nqueued == queue_capacity)) flush_block();
       }
-      if ((nlanes == ContactBlock::SIZE) || (nqueued == queue_capacity)) flush_block();
-    }
+    };
+    if (blocks)
+      pass2(std::true_type());
+    else
+      pass2(std::false_type());
   }
   if (nqueued) flush_block();
 
