@@ -2,12 +2,17 @@
 // the contact loop (doc/Speed_benchmarks.rst): at working sets from the first
 // level cache to main memory, (1) a streaming read of a double array and (2) a
 // dependent pointer chase through a random cycle (every load waits for the
-// previous one, as a neighbor list walk through unsorted atoms would).
+// previous one, as a neighbor list walk through unsorted atoms would); and the
+// throughput of the divider, which the contact law's divisions and square
+// roots share: ns per element of a vectorised division and square root over
+// an array in the first level cache, compiled as the plugin is.
 //
-//   g++ -O3 -o build/bench/memory_roofline bench/memory_roofline.cpp
+//   g++ -O3 -march=native -fno-math-errno -fno-trapping-math \
+//       -o build/bench/memory_roofline bench/memory_roofline.cpp
 //   build/bench/memory_roofline
 
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <cstdio>
 #include <random>
@@ -60,6 +65,33 @@ double chase_latency(std::size_t n)
   return elapsed / loads * 1e9;
 }
 
+// ns per element of y = a / b (divide) or y = sqrt(a) over 2048 doubles,
+// repeated for at least 0.3 s
+double divider_throughput(bool divide)
+{
+  const std::size_t n = 2048;
+  std::vector<double> a(n), b(n), y(n);
+  for (std::size_t i = 0; i < n; i++) {
+    a[i] = 1.0 + 1e-3 * i;
+    b[i] = 2.0 + 1e-3 * i;
+  }
+  std::size_t elements = 0;
+  double elapsed = 0.0, total = 0.0;
+  const double start = now();
+  do {
+    if (divide)
+      for (std::size_t i = 0; i < n; i++) y[i] = a[i] / b[i];
+    else
+      for (std::size_t i = 0; i < n; i++) y[i] = std::sqrt(a[i]);
+    total += y[n / 2];
+    a[n / 2] = y[n / 2];    // the next sweep depends on this one: it cannot be skipped
+    elements += n;
+    elapsed = now() - start;
+  } while (elapsed < 0.3);
+  if (total < 0.0) std::printf("impossible\n");
+  return elapsed / elements * 1e9;
+}
+
 }    // namespace
 
 int main()
@@ -71,5 +103,7 @@ int main()
                 chase_latency(bytes / sizeof(std::size_t)));
     std::fflush(stdout);
   }
+  std::printf("divider: %.3f ns per division, %.3f ns per square root\n",
+              divider_throughput(true), divider_throughput(false));
   return 0;
 }

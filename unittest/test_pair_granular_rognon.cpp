@@ -557,6 +557,45 @@ INSTANTIATE_TEST_SUITE_P(NewtonAndLaws, ContactBlocks,
                          ::testing::Combine(::testing::Values("on", "off"),
                                             ::testing::Values(THREE_LAWS, ONE_LAW)));
 
+// a barostat asks for the global virial alone at every step, so the loop
+// sums it itself; a per-atom virial on top sends every pair through
+// ev_tally_xyz(): both must drive the barostat the same, bit for bit, with
+// gaps, contacts and (newton off) pairs with ghosts
+class VirialTally : public ::testing::TestWithParam<std::tuple<const char *, const char *>> {};
+
+TEST_P(VirialTally, SummedInTheLoopAsEvTallyXyzSumsIt)
+{
+  const std::string newton = std::get<0>(GetParam()), laws = std::get<1>(GetParam());
+  auto run = [&](bool per_atom) {
+    Lammps lmp;
+    lmp.commands(packing(newton));
+    lmp.commands(fmt::format("pair_style granular/rognon\n{}"
+                             "fix 1 all nph/sphere iso 0.0 0.05 0.5\n"
+                             "thermo 0",
+                             laws));
+    if (per_atom)
+      lmp.commands("compute peratom all stress/atom NULL virial\n"
+                   "fix average all ave/atom 1 1 1 c_peratom[1]");
+    const double volume = lmp->domain->xprd * lmp->domain->yprd * lmp->domain->zprd;
+    lmp.commands("run 200 post no");
+    std::vector<double> state = lmp.gather("x");
+    const auto v = lmp.gather("v");
+    state.insert(state.end(), v.begin(), v.end());
+    EXPECT_NE(lmp->domain->xprd * lmp->domain->yprd * lmp->domain->zprd, volume);
+    return state;
+  };
+  const auto in_loop = run(false), tallied = run(true);
+  ASSERT_EQ(in_loop.size(), tallied.size());
+  int differing = 0;
+  for (std::size_t k = 0; k < in_loop.size(); k++) differing += (in_loop[k] != tallied[k]) ? 1 : 0;
+  EXPECT_EQ(differing, 0) << "max relative difference "
+                          << max_relative_difference(tallied, in_loop);
+}
+
+INSTANTIATE_TEST_SUITE_P(NewtonAndLaws, VirialTally,
+                         ::testing::Combine(::testing::Values("on", "off"),
+                                            ::testing::Values(THREE_LAWS, ONE_LAW)));
+
 /* ----------------------------------------------------------------------
    bad input gets an error that names the offending word
 ------------------------------------------------------------------------- */

@@ -707,6 +707,29 @@ void PairGranularRognon::eval()
 
   double evdwl = 0.0;
 
+  // a barostat asks for the global virial alone at most steps: it is summed
+  // here as ev_tally_xyz() sums it (the same operations in the same order),
+  // without a call per pair that makes the loop spill its registers
+  const bool virial_only = EVFLAG && vflag_global && !eflag_either && !vflag_atom && !cvflag_atom;
+  double virial_sum[6];
+  for (int k = 0; k < 6; k++) virial_sum[k] = virial[k];
+  auto tally = [&](int i, int j, double fx, double fy, double fz, const double *del) {
+    if (!virial_only) {
+      ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, del[0], del[1], del[2]);
+      return;
+    }
+    const double w[6] = {del[0] * fx, del[1] * fy, del[2] * fz,
+                         del[0] * fy, del[0] * fz, del[1] * fz};
+    if (newton_pair) {
+      for (int k = 0; k < 6; k++) virial_sum[k] += w[k];
+      return;
+    }
+    if (i < nlocal)
+      for (int k = 0; k < 6; k++) virial_sum[k] += 0.5 * w[k];
+    if (j < nlocal)
+      for (int k = 0; k < 6; k++) virial_sum[k] += 0.5 * w[k];
+  };
+
   // cohesion across the gap of I and J
   auto add_gap_pair = [&](int i, int j, const Param &p, const double *del, double rsq) {
     const bool to_j = newton_pair || (j < nlocal);
@@ -717,7 +740,7 @@ void PairGranularRognon::eval()
     add_pair_force(f, i, j, fx, fy, fz, to_j);
     if (EVFLAG) {
       if (eflag_either) evdwl = rognon_gap_energy(p.fc, p.range, delta);
-      ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, del[0], del[1], del[2]);
+      tally(i, j, fx, fy, fz, del);
     }
   };
 
@@ -748,7 +771,7 @@ void PairGranularRognon::eval()
       if (eflag_either)
         evdwl = COHESION ? rognon_contact_energy(p.kn, a, delta, p.fc, p.range)
                          : 0.4 * p.kn * a * delta * delta;
-      ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, del[0], del[1], del[2]);
+      tally(i, j, fx, fy, fz, del);
     }
   };
 
@@ -914,6 +937,8 @@ void PairGranularRognon::eval()
       pass2(std::false_type());
   }
   if (nqueued) flush_block();
+  if (virial_only)
+    for (int k = 0; k < 6; k++) virial[k] = virial_sum[k];
 
   if (fix_rolling) fix_rolling->set_tally(nroll, nroll_limit);
   if (fix_twisting) fix_twisting->set_tally(ntwist, ntwist_limit);
