@@ -203,6 +203,14 @@ inline double max_relative_difference(const std::vector<double> &a, const std::v
   return (scale > 0.0) ? diff / scale : diff;
 }
 
+// how many values of a and b (of equal length) are not bit for bit the same
+inline int count_differing(const std::vector<double> &a, const std::vector<double> &b)
+{
+  int differing = 0;
+  for (std::size_t k = 0; k < a.size(); k++) differing += (a[k] != b[k]) ? 1 : 0;
+  return differing;
+}
+
 // head-on collision of a contact against an independent (RK4) integration of
 // m_eff x'' = -k_n sqrt(R_eff) x^3/2 - eta_n0 m_eff sqrt(R_eff x) x'
 inline void reference_collision(double kn, double eta_n0, double v0, double reff, double meff,

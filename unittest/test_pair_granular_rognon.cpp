@@ -24,6 +24,7 @@
 #include <tuple>
 #include <vector>
 
+using GcTest::count_differing;
 using GcTest::Lammps;
 using GcTest::max_relative_difference;
 
@@ -548,9 +549,8 @@ TEST_P(ContactBlocks, RunBitForBitAsOneContactAtATime)
   };
   const auto blocks = run("yes"), single = run("no");
   ASSERT_EQ(blocks.size(), single.size());
-  int differing = 0;
-  for (std::size_t k = 0; k < blocks.size(); k++) differing += (blocks[k] != single[k]) ? 1 : 0;
-  EXPECT_EQ(differing, 0) << "max relative difference " << max_relative_difference(single, blocks);
+  EXPECT_EQ(count_differing(blocks, single), 0)
+      << "max relative difference " << max_relative_difference(single, blocks);
 }
 
 INSTANTIATE_TEST_SUITE_P(NewtonAndLaws, ContactBlocks,
@@ -586,10 +586,8 @@ TEST_P(VirialTally, SummedInTheLoopAsEvTallyXyzSumsIt)
   };
   const auto in_loop = run(false), tallied = run(true);
   ASSERT_EQ(in_loop.size(), tallied.size());
-  int differing = 0;
-  for (std::size_t k = 0; k < in_loop.size(); k++) differing += (in_loop[k] != tallied[k]) ? 1 : 0;
-  EXPECT_EQ(differing, 0) << "max relative difference "
-                          << max_relative_difference(tallied, in_loop);
+  EXPECT_EQ(count_differing(in_loop, tallied), 0)
+      << "max relative difference " << max_relative_difference(tallied, in_loop);
 }
 
 INSTANTIATE_TEST_SUITE_P(NewtonAndLaws, VirialTally,
