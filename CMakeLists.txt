@@ -21,6 +21,10 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 file(GLOB GC_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/GRANULAR_COHESIVE/*.cpp)
+# the /omp styles (OPENMP package) go into a second plugin
+set(GC_OMP_SOURCES ${GC_SOURCES})
+list(FILTER GC_OMP_SOURCES INCLUDE REGEX "_omp(_plugin)?\\.cpp$")
+list(FILTER GC_SOURCES EXCLUDE REGEX "_omp(_plugin)?\\.cpp$")
 add_library(granularcohesiveplugin MODULE ${GC_SOURCES})
 target_include_directories(granularcohesiveplugin PRIVATE ${PROJECT_SOURCE_DIR}/src/GRANULAR_COHESIVE)
 target_link_libraries(granularcohesiveplugin PRIVATE lammps)
@@ -71,6 +75,31 @@ if(CMAKE_SYSTEM_NAME STREQUAL Darwin)
 else()
   set_target_properties(granularcohesiveplugin PROPERTIES LINK_FLAGS "-rdynamic")
 endif()
+
+# granularcohesiveompplugin.so: the /omp styles, for a LAMMPS with the OPENMP
+# package.  It links to the main plugin (a SONAME and a run path of its own
+# folder), so the loader brings that in first whichever file LAMMPS opens first.
+option(GC_OPENMP "Build the /omp styles (needs a LAMMPS with the OPENMP package)" ${BUILD_OMP})
+if(GC_OPENMP)
+  if(NOT BUILD_OMP)
+    message(FATAL_ERROR "GC_OPENMP needs BUILD_OMP=on, as in the LAMMPS build")
+  endif()
+  set_property(TARGET granularcohesiveplugin APPEND_STRING PROPERTY LINK_FLAGS
+    " -Wl,-soname,granularcohesiveplugin.so")
+  add_library(granularcohesiveompplugin MODULE ${GC_OMP_SOURCES})
+  target_include_directories(granularcohesiveompplugin PRIVATE
+    ${PROJECT_SOURCE_DIR}/src/GRANULAR_COHESIVE ${LAMMPS_SOURCE_DIR}/OPENMP)
+  target_link_libraries(granularcohesiveompplugin PRIVATE lammps gc_simd_flags)
+  target_link_options(granularcohesiveompplugin PRIVATE -Wl,--no-as-needed
+    $<TARGET_FILE:granularcohesiveplugin>)
+  add_dependencies(granularcohesiveompplugin granularcohesiveplugin)
+  set_target_properties(granularcohesiveompplugin PROPERTIES PREFIX "" SUFFIX ".so"
+    BUILD_RPATH "$ORIGIN" INSTALL_RPATH "$ORIGIN" LINK_FLAGS "-rdynamic")
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(granularcohesiveompplugin PRIVATE -fno-semantic-interposition)
+  endif()
+endif()
+message(STATUS "GRANULAR_COHESIVE /omp styles: GC_OPENMP=${GC_OPENMP}")
 
 option(GC_ENABLE_TESTS "Build and register the tests (needs LAMMPS_BINARY_DIR)" OFF)
 if(GC_ENABLE_TESTS)

@@ -75,6 +75,9 @@ add_lammps_test(test_pair_granular_rognon)
 register_lammps_test(test_pair_granular_rognon 1)
 register_lammps_test(test_pair_granular_rognon 2)
 register_lammps_test(test_pair_granular_rognon 4)
+add_lammps_test(test_pair_granular_rognon_omp)
+register_lammps_test(test_pair_granular_rognon_omp 1)
+register_lammps_test(test_pair_granular_rognon_omp 2)
 add_lammps_test(test_fix_friction)
 register_lammps_test(test_fix_friction 1)
 register_lammps_test(test_fix_friction 2)
@@ -218,9 +221,22 @@ set(GC_MAIN_JOB ${CMAKE_CURRENT_BINARY_DIR}/main_job)
 add_test(NAME MainJob:run COMMAND ${PROJECT_SOURCE_DIR}/bin/settle -var n 400 -var tau 100
   -var hold 50)
 set_tests_properties(MainJob:run PROPERTIES PROCESSORS ${np} FIXTURES_SETUP main_job
-  ENVIRONMENT "${GC_TEST_ENVIRONMENT};OUT=${GC_MAIN_JOB};LMP=${LAMMPS_BINARY_DIR}/lmp;NP=${np}")
+  ENVIRONMENT "${GC_TEST_ENVIRONMENT};OUT=${GC_MAIN_JOB};LMP=${LAMMPS_BINARY_DIR}/lmp;NP=${np};NT=1")
 add_test(NAME MainJob:outputs COMMAND ${GC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_main_job.py
   ${GC_MAIN_JOB})
 set_tests_properties(MainJob:outputs PROPERTIES FIXTURES_REQUIRED main_job)
+# the main job as bin/settle runs it by default with the OPENMP package: one
+# rank, a thread per core (here 2)
+if(GC_OPENMP)
+  set(GC_MAIN_JOB_THREADS ${CMAKE_CURRENT_BINARY_DIR}/main_job_threads)
+  add_test(NAME MainJob:run_threads COMMAND ${PROJECT_SOURCE_DIR}/bin/settle -var n 400
+    -var tau 100 -var hold 50)
+  set_tests_properties(MainJob:run_threads PROPERTIES PROCESSORS 2 FIXTURES_SETUP main_job_threads
+    PASS_REGULAR_EXPRESSION "settle: 1 MPI rank[(]s[)] x 2 OpenMP thread[(]s[)].*\n(.*\n)*settled: model 4"
+    ENVIRONMENT "${GC_TEST_ENVIRONMENT};OUT=${GC_MAIN_JOB_THREADS};LMP=${LAMMPS_BINARY_DIR}/lmp;NP=1;NT=2")
+  add_test(NAME MainJob:outputs_threads COMMAND ${GC_PYTHON}
+    ${CMAKE_CURRENT_SOURCE_DIR}/check_main_job.py ${GC_MAIN_JOB_THREADS})
+  set_tests_properties(MainJob:outputs_threads PROPERTIES FIXTURES_REQUIRED main_job_threads)
+endif()
 
 add_test(NAME Tools COMMAND ${GC_PYTHON} ${PROJECT_SOURCE_DIR}/tools/test_tools.py)

@@ -173,22 +173,24 @@ inline OneAndAll on_one_and_all_ranks(const std::string &input)
 }
 
 // restart continuation on all ranks: "uninterrupted" runs BEFORE,
-// write_restart, AFTER; "continued" runs read_restart of that file, REDEFINE
-// (what a restart file does not hold: fixes, comm_modify, ...), AFTER.  The
-// two must end in the same state.
+// write_restart, AFTER; "continued" runs SETTINGS (what must precede the box,
+// e.g. package omp), read_restart of that file, REDEFINE (what a restart file
+// does not hold: fixes, comm_modify, ...), AFTER.  The two must end in the
+// same state.
 struct Continuation {
   State uninterrupted, continued;
 };
 
 inline Continuation restart_continuation(const std::string &stem, const std::string &before,
-                                         const std::string &redefine, const std::string &after)
+                                         const std::string &redefine, const std::string &after,
+                                         const std::string &settings = "")
 {
   const ScratchFile file(stem, "restart");
   Continuation result;
   result.uninterrupted =
       run_state(MPI_COMM_WORLD, before + "\nwrite_restart " + file.path + "\n" + after);
-  result.continued =
-      run_state(MPI_COMM_WORLD, "read_restart " + file.path + "\n" + redefine + "\n" + after);
+  result.continued = run_state(
+      MPI_COMM_WORLD, settings + "read_restart " + file.path + "\n" + redefine + "\n" + after);
   return result;
 }
 

@@ -18,9 +18,11 @@ FixStyle(nph/sphere/ramp,FixNPHSphereRamp);
 
 namespace LAMMPS_NS {
 
-class FixNPHSphereRamp : public FixNPHSphere {
+// the ramp on top of a Nose-Hoover barostat for spheres: FixNPHSphere, or
+// FixNPHSphereOMP for fix nph/sphere/ramp/omp (fix_nph_sphere_ramp_impl.h)
+template <class Barostat> class FixNPHSphereRampT : public Barostat {
  public:
-  FixNPHSphereRamp(class LAMMPS *, int, char **);
+  FixNPHSphereRampT(class LAMMPS *, int, char **);
   void init() override;
   void setup(int) override;
   void initial_integrate(int) override;
@@ -37,7 +39,7 @@ class FixNPHSphereRamp : public FixNPHSphere {
     std::string target;       // internal variable that reports the target pressure, or empty
     double pdamp_unloaded;    // barostat damping time of unloaded grains, NaN: Pdamp throughout
   };
-  FixNPHSphereRamp(class LAMMPS *, RampArgs &&);
+  FixNPHSphereRampT(class LAMMPS *, RampArgs &&);
 
   double tau_ramp;                       // duration of the ramp
   double ramp_origin;                    // simulation time at which the ramp starts
@@ -56,8 +58,15 @@ class FixNPHSphereRamp : public FixNPHSphere {
 
   double current_time() const;
   void set_ramp_target();
+  // restart layout marker (the first layout had the ramp time, always > 0, there)
+  static constexpr double RESTART_LAYOUT_LOAD = -2.0;
   int size_restart_global() override;
   int pack_restart_data(double *) override;
+};
+
+class FixNPHSphereRamp : public FixNPHSphereRampT<FixNPHSphere> {
+ public:
+  using FixNPHSphereRampT<FixNPHSphere>::FixNPHSphereRampT;
 };
 
 }    // namespace LAMMPS_NS

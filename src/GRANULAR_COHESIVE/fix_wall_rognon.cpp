@@ -185,8 +185,7 @@ void FixWallRognon::apply_friction_fixes()
   // without the keyword, the critical force rule of the pair style (net without it)
   int mode = fncrit;
   if (mode < 0) {
-    const auto *pair =
-        dynamic_cast<PairGranularRognon *>(force->pair_match("granular/rognon", 1, 0));
+    const auto *pair = PairGranularRognon::in_use(force);
     mode = pair ? pair->fncrit() : GranularCohesive::FNCRIT_NET;
   }
   param = own;

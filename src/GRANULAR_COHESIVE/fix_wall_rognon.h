@@ -61,7 +61,7 @@ class FixWallRognon : public Fix {
   std::vector<int> slot_of;    // region contact -> its record
   int restart_mismatch;        // 1: per-atom records of another wall style were read
   int fncrit;    // GranularCohesive::FnCrit, -1 (default): that of pair granular/rognon
-  int wiggle;     // 1: planes oscillate along their normal
+  int wiggle;    // 1: planes oscillate along their normal
   double amplitude, period, wiggle_origin;
   int parse_planes(int, char **, int);
   int parse_region(int, char **, int);

@@ -7,7 +7,7 @@
 #include "error.h"
 #include "force.h"
 #include "modify.h"
-#include "pair.h"
+#include "pair_granular_rognon.h"
 
 #include <cmath>
 
@@ -31,8 +31,8 @@ FixFrictionContact::FixFrictionContact(LAMMPS *lmp, int narg, char **arg) :
 
 void FixFrictionContact::init()
 {
-  if (!force->pair_match("granular/rognon", 1, 0))
-    error->all(FLERR, "Fix {} requires pair_style granular/rognon", style);
+  if (!PairGranularRognon::in_use(force))
+    error->all(FLERR, "Fix {} requires pair_style granular/rognon or granular/rognon/omp", style);
   if (modify->get_fix_by_style(fmt::format("^{}$", style)).size() > 1)
     error->all(FLERR, "Fix {} may be defined only once", style);
 }

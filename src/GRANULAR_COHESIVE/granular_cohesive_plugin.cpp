@@ -1,42 +1,25 @@
 /* ----------------------------------------------------------------------
    GRANULAR_COHESIVE package for LAMMPS: plugin registration.
-   One table lists every style of the package.
+   One table lists every style of the package; the /omp variants are in
+   granularcohesiveompplugin.so (granular_cohesive_omp_plugin.cpp).
 ------------------------------------------------------------------------- */
 
-#include "lammpsplugin.h"
-#include "version.h"
+#include "granular_cohesive_plugin.h"
 
 #include "compute_structure_factor.h"
 #include "compute_voids_subcell.h"
+#include "error.h"
 #include "fix_friction_rolling.h"
 #include "fix_friction_twisting.h"
 #include "fix_nph_sphere_ramp.h"
 #include "fix_wall_rognon.h"
+#include "info.h"
 #include "pair_granular_rognon.h"
 
 using namespace LAMMPS_NS;
+using namespace LAMMPS_NS::GranularCohesive;
 
 namespace {
-
-// factories with the signatures the plugin loader expects: v1 for pair
-// styles, v2 (with arguments) for fix and compute styles
-template <class STYLE> void *create_plain(void *lmp)
-{
-  return new STYLE(static_cast<LAMMPS *>(lmp));
-}
-
-template <class STYLE> void *create_with_args(void *lmp, int narg, char **arg)
-{
-  return new STYLE(static_cast<LAMMPS *>(lmp), narg, arg);
-}
-
-struct StyleEntry {
-  const char *style;
-  const char *name;
-  const char *info;
-  lammpsplugin_factory1 *plain;
-  lammpsplugin_factory2 *with_args;
-};
 
 const StyleEntry package_styles[] = {
     {"pair", "granular/rognon", "Hertz contacts with Rognon cohesion and sliding friction",
@@ -55,23 +38,35 @@ const StyleEntry package_styles[] = {
      &create_with_args<FixWallRognon>},
 };
 
+// in a LAMMPS without the OPENMP package the /omp plugin cannot load: its
+// styles are known by name, and asking for one says why it is missing
+[[noreturn]] void omp_style_unavailable(void *lmp, const char *kind, const char *name)
+{
+  static_cast<LAMMPS *>(lmp)->error->all(
+      FLERR,
+      "{} style {} needs a LAMMPS built with the OPENMP package (cmake -D PKG_OPENMP=on) and "
+      "granularcohesiveompplugin.so beside granularcohesiveplugin.so",
+      kind, name);
+}
+void *pair_omp_unavailable(void *lmp)
+{
+  omp_style_unavailable(lmp, "Pair", "granular/rognon/omp");
+}
+void *fix_omp_unavailable(void *lmp, int, char **)
+{
+  omp_style_unavailable(lmp, "Fix", "nph/sphere/ramp/omp");
+}
+const StyleEntry omp_placeholders[] = {
+    {"pair", "granular/rognon/omp", "Placeholder: needs the OPENMP package", &pair_omp_unavailable,
+     nullptr},
+    {"fix", "nph/sphere/ramp/omp", "Placeholder: needs the OPENMP package", nullptr,
+     &fix_omp_unavailable},
+};
+
 }    // namespace
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
-  auto register_plugin = (lammpsplugin_regfunc) regfunc;
-  for (const auto &entry : package_styles) {
-    lammpsplugin_t plugin;
-    plugin.version = LAMMPS_VERSION;
-    plugin.style = entry.style;
-    plugin.name = entry.name;
-    plugin.info = entry.info;
-    plugin.author = "GRANULAR_COHESIVE developers";
-    if (entry.plain)
-      plugin.creator.v1 = entry.plain;
-    else
-      plugin.creator.v2 = entry.with_args;
-    plugin.handle = handle;
-    (*register_plugin)(&plugin, lmp);
-  }
+  register_styles(package_styles, lmp, handle, regfunc);
+  if (!Info::has_package("OPENMP")) register_styles(omp_placeholders, lmp, handle, regfunc);
 }

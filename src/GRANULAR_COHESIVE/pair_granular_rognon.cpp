@@ -100,8 +100,6 @@ PairGranularRognon::PairGranularRognon(LAMMPS *lmp) :
 
   fncrit_mode = FNCRIT_NET;
   contact_blocks = DEFAULT_CONTACT_BLOCKS;
-  contact_block = std::make_unique<ContactBlock>();
-  block_queue.resize(BLOCK_QUEUE);
   dt = update->dt;
   freeze_group_bit = 0;
   any_cohesion = any_range = any_tangential = 0;
@@ -340,7 +338,7 @@ void PairGranularRognon::init_style()
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, "Pair style granular/rognon does not support run_style respa");
   // the pass-1 list of the contact loop: no neighbor list is longer than neigh_modify one
-  interacting.resize(neighbor->oneatom);
+  scratch.reserve(neighbor->oneatom);
   // filled by init_one()
   shared_law.assign((atom->ntypes + 1) * (atom->ntypes + 1), 0);
   for (int m = 1; m < 4; m++) {
@@ -438,9 +436,12 @@ void PairGranularRognon::setup_history()
   // rolling and twisting springs are the same seen from either grain
   nondefault_history_transfer = (terms & (HISTORY_ROLLING | HISTORY_TWISTING)) ? 1 : 0;
 
+  // never NEIGH_HISTORY/omp (-sf omp): its pre_exchange() with newton on leaves
+  // the partner lists of ghosts outside the master thread's share unallocated
+  // and crashes (LAMMPS 4 Jul 2026, also with gran/hertz/history/omp)
   if (use_history && !fix_history) {
     fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
-        ID_DUMMY, fmt::format("{} all NEIGH_HISTORY {}", ID_HISTORY, size_history), 1));
+        ID_DUMMY, fmt::format("{} all NEIGH_HISTORY {}", ID_HISTORY, size_history), 0));
     fix_history->pair = this;
     fix_dummy = nullptr;
   }
@@ -581,27 +582,104 @@ void PairGranularRognon::check_timestep()
 void PairGranularRognon::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  check_radii();
 
-  // a radius grown past the one used for the type-based cutoff would let
-  // cohesive partners slip through the neighbor list
-  if (any_range && ((neighbor->ago == 0) || check_radius_every_step)) {
-    const int nlocal = atom->nlocal;
-    for (int i = 0; i < nlocal; i++) {
-      const int itype = atom->type[i];
-      if (atom->radius[i] > maxrad[itype])
-        error->one(FLERR,
-                   "Pair granular/rognon: radius {} of atom {} exceeds {}, the largest radius of "
-                   "type {} at the start of the run times grow {}: for radii that grow during a "
-                   "run (fix adapt) set pair_style granular/rognon grow {:.4g} or more",
-                   atom->radius[i], atom->tag[i], maxrad[itype], itype, radius_growth,
-                   radius_growth * atom->radius[i] / maxrad[itype]);
-    }
+  LoopScope scope = whole_list_scope();
+  (this->*contact_loop())(scope);
+  if (eflag_global) eng_vdwl += scope.energy;
+  if (vflag_global)
+    for (int k = 0; k < 6; k++) virial[k] += scope.virial[k];
+  report_friction_tallies(scope);
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairGranularRognon *PairGranularRognon::in_use(Force *force)
+{
+  for (const char *style : {"granular/rognon", "granular/rognon/omp"})
+    if (auto *pair = dynamic_cast<PairGranularRognon *>(force->pair_match(style, 1, 0)))
+      return pair;
+  return nullptr;
+}
+
+/* ----------------------------------------------------------------------
+   a radius grown past the one used for the type-based cutoff would let
+   cohesive partners slip through the neighbor list
+------------------------------------------------------------------------- */
+
+void PairGranularRognon::check_radii()
+{
+  if (!any_range || ((neighbor->ago != 0) && !check_radius_every_step)) return;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    const int itype = atom->type[i];
+    if (atom->radius[i] > maxrad[itype])
+      error->one(FLERR,
+                 "Pair granular/rognon: radius {} of atom {} exceeds {}, the largest radius of "
+                 "type {} at the start of the run times grow {}: for radii that grow during a "
+                 "run (fix adapt) set pair_style granular/rognon grow {:.4g} or more",
+                 atom->radius[i], atom->tag[i], maxrad[itype], itype, radius_growth,
+                 radius_growth * atom->radius[i] / maxrad[itype]);
   }
+}
 
+/* ---------------------------------------------------------------------- */
+
+PairGranularRognon::ContactLoop PairGranularRognon::contact_loop() const
+{
   static constexpr auto loops = make_contact_loops(std::make_index_sequence<32>());
   const int index = (any_cohesion << 4) | (any_tangential << 3) | (any_rolling << 2) |
       (any_twisting << 1) | (evflag ? 1 : 0);
-  (this->*loops[index])();
+  return loops[index];
+}
+
+PairGranularRognon::LoopScope PairGranularRognon::whole_list_scope()
+{
+  LoopScope scope{};
+  scope.ifrom = 0;
+  scope.ito = list->inum;
+  scope.f = atom->f ? atom->f[0] : nullptr;
+  scope.torque = atom->torque ? atom->torque[0] : nullptr;
+  scope.scratch = &scratch;
+  return scope;
+}
+
+void PairGranularRognon::report_friction_tallies(const LoopScope &scope)
+{
+  if (fix_rolling) fix_rolling->set_tally(scope.nroll, scope.nroll_limit);
+  if (fix_twisting) fix_twisting->set_tally(scope.ntwist, scope.ntwist_limit);
+}
+
+void PairGranularRognon::tally_pair(int i, int j, int nlocal, int newton_pair, double evdwl,
+                                    double fx, double fy, double fz, const double *del, ThrData *)
+{
+  ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, del[0], del[1], del[2]);
+}
+
+/* ----------------------------------------------------------------------
+   scratch space of one contact loop
+------------------------------------------------------------------------- */
+
+PairGranularRognon::LoopScratch::LoopScratch() :
+    block(std::make_unique<ContactBlock>()), queue(BLOCK_QUEUE)
+{
+}
+
+PairGranularRognon::LoopScratch::LoopScratch(LoopScratch &&) noexcept = default;
+PairGranularRognon::LoopScratch &
+PairGranularRognon::LoopScratch::operator=(LoopScratch &&) noexcept = default;
+PairGranularRognon::LoopScratch::~LoopScratch() = default;
+
+void PairGranularRognon::LoopScratch::reserve(int neighbors)
+{
+  if (static_cast<int>(interacting.size()) < neighbors) interacting.resize(neighbors);
+}
+
+double PairGranularRognon::LoopScratch::memory_usage() const
+{
+  return (double) interacting.capacity() * sizeof(int) +
+      (double) interacting_geometry.capacity() * sizeof(double) + sizeof(ContactBlock) +
+      (double) queue.capacity() * sizeof(BlockEntry);
 }
 
 /* ----------------------------------------------------------------------
@@ -664,7 +742,7 @@ void PairGranularRognon::coincident_centres(int i, int j) const
 ------------------------------------------------------------------------- */
 
 template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG>
-void PairGranularRognon::eval()
+void PairGranularRognon::eval(LoopScope &scope)
 {
   constexpr bool HISTORY = SLIDING || ROLLING || TWISTING;
   constexpr int RECORD = history_size(SLIDING, ROLLING, TWISTING);
@@ -676,8 +754,8 @@ void PairGranularRognon::eval()
   const double *_noalias const x = flat(atom->x);
   const double *_noalias const v = flat(atom->v);
   const double *_noalias const omega = flat(atom->omega);
-  double *_noalias const f = flat(atom->f);
-  double *_noalias const torque = flat(atom->torque);
+  double *_noalias const f = scope.f;
+  double *_noalias const torque = scope.torque;
   const double *_noalias const radius = atom->radius;
   const double *_noalias const rmass = atom->rmass;
   const int *_noalias const type = atom->type;
@@ -689,14 +767,14 @@ void PairGranularRognon::eval()
   const bool history_update = (update->setupflag == 0);
   const HistoryLayout springs = layout;
   const double timestep = dt;
-  int *_noalias const listed = interacting.data();
-  double *_noalias geometry = interacting_geometry.data();
+  LoopScratch &work = *scope.scratch;
+  int *_noalias const listed = work.interacting.data();
+  double *_noalias geometry = work.interacting_geometry.data();
   const Param *const laws = param[0];
   const int *const shared_laws = shared_law.data();
   // without friction a contact is too cheap for the gather and scatter of a block
   const bool blocks = HISTORY && contact_blocks;
 
-  const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
@@ -704,20 +782,33 @@ void PairGranularRognon::eval()
   double **firsthistory = HISTORY ? fix_history->firstvalue : nullptr;
 
   double nroll = 0.0, nroll_limit = 0.0, ntwist = 0.0, ntwist_limit = 0.0;
+  ThrData *const thr = scope.thr;
 
   double evdwl = 0.0;
 
-  // a barostat asks for the global virial alone at most steps: it is summed
-  // here as ev_tally_xyz() sums it (the same operations in the same order),
-  // without a call per pair that makes the loop spill its registers
-  const bool virial_only = EVFLAG && vflag_global && !eflag_either && !vflag_atom && !cvflag_atom;
-  double virial_sum[6];
-  for (int k = 0; k < 6; k++) virial_sum[k] = virial[k];
+  // the global energy and virial are summed here as ev_tally_xyz() sums them
+  // (the same operations in the same order), without a call per pair that
+  // makes the loop spill its registers (a barostat asks for the virial at
+  // every step); only per-atom tallies call tally_pair().  The plain style
+  // lets ev_tally_xyz() sum the globals of such steps too, /omp sums them here
+  // for every step, so that threads add them in a fixed order
+  const bool per_atom = EVFLAG && (eflag_atom || vflag_atom || cvflag_atom);
+  const bool sum_globals = EVFLAG && (!per_atom || thr);
+  double energy_sum = 0.0;
+  double virial_sum[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   auto tally = [&](int i, int j, double fx, double fy, double fz, const double *del) {
-    if (!virial_only) {
-      ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, del[0], del[1], del[2]);
-      return;
+    if (per_atom) tally_pair(i, j, nlocal, newton_pair, evdwl, fx, fy, fz, del, thr);
+    if (!sum_globals) return;
+    if (eflag_global) {
+      if (newton_pair) {
+        energy_sum += evdwl;
+      } else {
+        const double half = 0.5 * evdwl;
+        if (i < nlocal) energy_sum += half;
+        if (j < nlocal) energy_sum += half;
+      }
     }
+    if (!vflag_global) return;
     const double w[6] = {del[0] * fx, del[1] * fy, del[2] * fz,
                          del[0] * fy, del[0] * fz, del[1] * fz};
     if (newton_pair) {
@@ -776,9 +867,9 @@ void PairGranularRognon::eval()
   };
 
   // the queued pairs: the block's touching ones in SIMD, then every pair in list order
-  ContactBlock &block = *contact_block;
-  BlockEntry *const queue = block_queue.data();
-  const int queue_capacity = static_cast<int>(block_queue.size());
+  ContactBlock &block = *work.block;
+  BlockEntry *const queue = work.queue.data();
+  const int queue_capacity = static_cast<int>(work.queue.size());
   int nlanes = 0, nqueued = 0;
   bool mixed_laws = false;
   auto flush_block = [&]() {
@@ -817,7 +908,7 @@ void PairGranularRognon::eval()
     mixed_laws = false;
   };
 
-  for (int ii = 0; ii < inum; ii++) {
+  for (int ii = scope.ifrom; ii < scope.ito; ii++) {
     const int i = ilist[ii];
     const double xi[3] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
     const double vi[3] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
@@ -829,9 +920,9 @@ void PairGranularRognon::eval()
     const int jnum = numneigh[i];
     int *touch = HISTORY ? firsttouch[i] : nullptr;
     double *allhistory = HISTORY ? firsthistory[i] : nullptr;
-    if (4 * jnum > static_cast<int>(interacting_geometry.size())) {
-      interacting_geometry.resize(4 * jnum);
-      geometry = interacting_geometry.data();
+    if (4 * jnum > static_cast<int>(work.interacting_geometry.size())) {
+      work.interacting_geometry.resize(4 * jnum);
+      geometry = work.interacting_geometry.data();
     }
 
     // pass 1: which neighbors interact, and where they are
@@ -937,11 +1028,12 @@ void PairGranularRognon::eval()
       pass2(std::false_type());
   }
   if (nqueued) flush_block();
-  if (virial_only)
-    for (int k = 0; k < 6; k++) virial[k] = virial_sum[k];
-
-  if (fix_rolling) fix_rolling->set_tally(nroll, nroll_limit);
-  if (fix_twisting) fix_twisting->set_tally(ntwist, ntwist_limit);
+  scope.energy = energy_sum;
+  for (int k = 0; k < 6; k++) scope.virial[k] = virial_sum[k];
+  scope.nroll = nroll;
+  scope.nroll_limit = nroll_limit;
+  scope.ntwist = ntwist;
+  scope.ntwist_limit = ntwist_limit;
 }
 
 /* ----------------------------------------------------------------------
@@ -1220,7 +1312,5 @@ double PairGranularRognon::memory_usage()
 {
   const int n = atom->ntypes + 1;
   return (double) n * n * (sizeof(Param) + sizeof(int) + sizeof(double)) +
-      (double) (interacting.capacity() + shared_law.capacity()) * sizeof(int) +
-      (double) interacting_geometry.capacity() * sizeof(double) + sizeof(ContactBlock) +
-      (double) block_queue.capacity() * sizeof(BlockEntry);
+      (double) shared_law.capacity() * sizeof(int) + scratch.memory_usage();
 }

@@ -48,6 +48,9 @@ class PairGranularRognon : public Pair {
   using Param = GranularCohesive::ContactParam;
   // the Coulomb limit convention (GranularCohesive::FnCrit)
   int fncrit() const { return fncrit_mode; }
+  // the pair style of the run if it is granular/rognon or its /omp variant
+  // (also as a sub-style of hybrid), else nullptr
+  static PairGranularRognon *in_use(class Force *);
 
  protected:
   int fncrit_mode;    // GranularCohesive::FnCrit, see doc/pair_granular_rognon.rst
@@ -84,24 +87,44 @@ class PairGranularRognon : public Pair {
 
   int neighprev;    // search start for single()
 
-  // the neighbors of one atom that touch it or feel its cohesion: indices
-  // into its neighbor list, found in a first pass without branches, and
-  // their separation and its square (4 values each), grown to the longest list
-  std::vector<int> interacting;
-  std::vector<double> interacting_geometry;
-
-  // touching pairs evaluated in SIMD blocks (pair_style keyword simd): the
-  // block, and the interacting pairs queued for it in neighbor-list order
-  // (lane -1: cohesion across a gap)
+  // touching pairs evaluated in SIMD blocks (pair_style keyword simd)
   int contact_blocks;
-  std::unique_ptr<GranularCohesive::ContactBlock> contact_block;
+
+  // what one contact loop works with: the neighbors of one atom that touch it
+  // or feel its cohesion (indices into its neighbor list, found in a first
+  // pass without branches) with their separation and its square (4 values
+  // each), grown to the longest list; the SIMD block, and the interacting
+  // pairs queued for it in neighbor-list order (lane -1: cohesion across a gap)
   struct BlockEntry {
     int i, j, lane;
     int law;               // a gap's contact law (index into param[0])
     double *history;       // a lane's contact record
     double del[3], rsq;    // a gap's separation
   };
-  std::vector<BlockEntry> block_queue;
+  struct LoopScratch {
+    LoopScratch();
+    LoopScratch(LoopScratch &&) noexcept;
+    LoopScratch &operator=(LoopScratch &&) noexcept;
+    ~LoopScratch();
+    void reserve(int neighbors);
+    double memory_usage() const;
+    std::vector<int> interacting;
+    std::vector<double> interacting_geometry;
+    std::unique_ptr<GranularCohesive::ContactBlock> block;
+    std::vector<BlockEntry> queue;
+  };
+
+  // one run of the contact loop over atoms ilist[ifrom..ito): where its
+  // forces and torques go (/omp: a thread's arrays) and what it sums
+  struct LoopScope {
+    int ifrom, ito;
+    double *f, *torque;
+    LoopScratch *scratch;
+    class ThrData *thr;          // the thread's tallies (/omp), nullptr otherwise
+    double energy, virial[6];    // the global energy and virial summed in the loop
+    double nroll, nroll_limit, ntwist, ntwist_limit;    // contacts, contacts at the limit
+  };
+  LoopScratch scratch;
   std::vector<int> shared_law;    // per type pair: the first index in param[0] with its law
 
   void allocate();
@@ -109,12 +132,21 @@ class PairGranularRognon : public Pair {
   void update_pair_flags();
   void apply_friction_fixes();
   void check_timestep();
+  void check_radii();
   int first_with_law(int, int) const;
   void setup_history();
-  template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG> void eval();
+  template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG>
+  void eval(LoopScope &);
 
-  // table of the specialised contact loops, indexed by the bits of the flags
-  using ContactLoop = void (PairGranularRognon::*)();
+  // the contact loop specialised for the terms of the scene and evflag
+  using ContactLoop = void (PairGranularRognon::*)(LoopScope &);
+  ContactLoop contact_loop() const;
+  LoopScope whole_list_scope();
+  void report_friction_tallies(const LoopScope &);
+  // the energy and virial of one pair, when more than the global virial is tallied
+  virtual void tally_pair(int i, int j, int nlocal, int newton_pair, double evdwl, double fx,
+                          double fy, double fz, const double *del, class ThrData *);
+
   template <std::size_t... I>
   static constexpr std::array<ContactLoop, sizeof...(I)>
   make_contact_loops(std::index_sequence<I...>)

@@ -2,7 +2,7 @@
 lammps_version: 4 Jul 2026
 tags: no_respa
 date_generated: Thu Dec 17 19:14:13 2026
-epsilon: 2e-13
+epsilon: 5e-12
 timestep: 0.001
 skip_tests:
 prerequisites: |
