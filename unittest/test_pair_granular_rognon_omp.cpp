@@ -48,10 +48,11 @@ const char THREE_LAWS[] = "pair_coeff 1 1 kn 1000 damp 200 cohesion 0.01 0.02 "
                           "pair_coeff 1 2 kn 900 damp 170 cohesion 0.015 0.015 "
                           "tangential 270 0.45 0.55 rolling 170 0.25 0.35 "
                           "twisting sds 40 0.1 0.25\n";
-const char FRICTION_FIXES[] = "pair_coeff * * kn 1000 damp 200 cohesion 0.01 0.02 "
-                              "tangential 285.7 0.5 0.5\n"
-                              "fix roll all friction/rolling 200 0.3 0.3\n"
-                              "fix twist all friction/twisting marshall\n";
+// sliding with rolling and twisting from the fixes (defined again after read_restart)
+const char ROLLING_TWISTING_FIXES[] = "fix roll all friction/rolling 200 0.3 0.3\n"
+                                      "fix twist all friction/twisting marshall\n";
+const std::string FRICTION_FIXES_TEXT = std::string(SLIDING) + ROLLING_TWISTING_FIXES;
+const char *const FRICTION_FIXES = FRICTION_FIXES_TEXT.c_str();
 
 // "package omp N" and the omp suffix before the styles: pair granular/rognon
 // becomes granular/rognon/omp, fix nph/sphere/ramp nph/sphere/ramp/omp
@@ -286,6 +287,36 @@ TEST(Threads, RestartContinuationMatchesTheUninterruptedRun)
   EXPECT_LE(max_relative_difference(runs.uninterrupted.f, runs.continued.f), 1e-12);
   EXPECT_LE(max_relative_difference(runs.uninterrupted.torque, runs.continued.torque), 1e-12);
 }
+
+/* ----------------------------------------------------------------------
+   a restart file written with threads continues without them and the other
+   way round: the styles are stored without their suffix, so the ramp, the
+   barostat and the contact records are found again
+------------------------------------------------------------------------- */
+
+class CrossRestart : public ::testing::TestWithParam<std::tuple<int, int>> {};
+
+TEST_P(CrossRestart, ContinuesTheRampAndTheContacts)
+{
+  SKIP_WITHOUT_OPENMP();
+  const int writer = std::get<0>(GetParam()), reader = std::get<1>(GetParam());
+  const std::string barostat =
+      "fix baro all nph/sphere/ramp iso 0.0 0.05 0.5 ramp 0.3 pdamp_unloaded 0.1\n";
+  const auto runs = GcTest::restart_continuation(
+      "rognon_omp_cross",
+      threaded(writer) + packing() + "pair_style granular/rognon\n" + FRICTION_FIXES + barostat +
+          "run 200 post no",
+      "comm_modify vel yes\n" + std::string(ROLLING_TWISTING_FIXES) + barostat, "run 200 post no",
+      threaded(reader));
+  // the uninterrupted run has the writer's threads throughout
+  EXPECT_LE(max_relative_difference(runs.uninterrupted.x, runs.continued.x), 1e-13);
+  EXPECT_LE(max_relative_difference(runs.uninterrupted.f, runs.continued.f), TRAJECTORY_TOLERANCE);
+  EXPECT_LE(max_relative_difference(runs.uninterrupted.torque, runs.continued.torque),
+            TRAJECTORY_TOLERANCE);
+}
+
+INSTANTIATE_TEST_SUITE_P(WriterReader, CrossRestart,
+                         ::testing::Values(std::make_tuple(2, 0), std::make_tuple(0, 2)));
 
 /* ----------------------------------------------------------------------
    bad input
