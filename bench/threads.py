@@ -10,8 +10,8 @@ different number of steps: the table gives the loop time of ramp and hold
 against the best 2-rank run, taken within each round.
 
 Throughput: bench/in.threads (model 4 with the ramp barostat holding P_targ)
-on the packings of in.prepare_packing (N 2000 and 16000, made once in
-build/bench; 128000 is the 16000 packing replicated 2 x 2 x 2), in the same
+on the settled packing of the main job (2000 grains, kept in build/bench)
+and on it replicated 2 x 2 x 2 (16000) and 4 x 4 x 4 (128000), in the same
 configurations: atom-steps per second, LAMMPS' memory estimate per atom (all
 ranks) and the parallel efficiency rate / (cores x rate on one core).
 
@@ -20,12 +20,13 @@ that a slow phase of the machine hits all of them alike; medians over the
 rounds.  Run nothing else on the machine meanwhile.
 
     bench/threads.py --rounds 3                 # both parts
-    bench/threads.py --part throughput --n 2000 16000 --steps 200
+    bench/threads.py --part throughput --n 2000 16000
 """
 
 import argparse
 import os
 import pathlib
+import shutil
 import sys
 import tempfile
 from statistics import median
@@ -50,42 +51,49 @@ def thread_args(nthreads):
     return ["-sf", "omp", "-pk", "omp", nthreads] if nthreads > 1 else []
 
 
-def run_config(config, args):
-    """the runs of a LAMMPS log (lammps_runs.runs) of one configuration"""
+def run_config(config, args, keep=None):
+    """the runs of a LAMMPS log (lammps_runs.runs) of one configuration; keep(folder)
+    may copy files from the run's folder before it goes"""
     _, nprocs, nthreads, newton = config
     with tempfile.TemporaryDirectory() as folder:
         log = lammps_runs.run(thread_args(nthreads) + ["-var", "newton", newton] + args, folder,
                               nprocs)
+        if keep:
+            keep(pathlib.Path(folder))
     return lammps_runs.runs(log)
+
+
+SETTLED = WORK / "settled.2k.data"
+
+
+def keep_settled(folder):
+    if not SETTLED.exists():
+        WORK.mkdir(parents=True, exist_ok=True)
+        shutil.copy(folder / "settle.data", SETTLED)
 
 
 def main_job(config, tau, hold):
     runs = run_config(config, ["-in", ROOT / "examples/settling/in.settle", "-var", "potentials",
                                POTENTIALS, "-var", "model", 4, "-var", "n", 2000, "-var", "tau",
-                               tau, "-var", "hold", hold])
-    # the push-off (ended by fix halt), then ramp and hold
-    return {"ramp": runs[-1]["seconds"], "total": sum(r["seconds"] for r in runs),
-            "steps": runs[-1]["steps"]}
+                               tau, "-var", "hold", hold], keep_settled)
+    # the push-off (ended by fix halt), ramp and hold, and a closing run 0
+    ramp = max(runs[1:], key=lambda r: r["steps"])
+    return {"ramp": ramp["seconds"], "total": sum(r["seconds"] for r in runs),
+            "steps": ramp["steps"]}
 
 
-def packing(n):
-    """data file of an in.prepare_packing packing of n grains, and its replication"""
-    base, replicate = (16000, 2) if n == 128000 else (n, 1)
-    data = WORK / f"packing.{base // 1000}k.data"
-    if not data.exists():
-        WORK.mkdir(parents=True, exist_ok=True)
-        print(f"# preparing {data} (in.prepare_packing, n {base})", flush=True)
-        lammps_runs.run(["-in", ROOT / "bench/in.prepare_packing", "-var", "n", base, "-var",
-                         "out", data], WORK, log=f"log.prepare_packing.{base}")
-    return data, replicate
-
-
-def throughput(config, n, steps):
-    data, replicate = packing(n)
-    run = run_config(config, ["-in", ROOT / "bench/in.threads", "-var", "data", data, "-var",
+def throughput(config, n, atom_steps):
+    replicate = round((n / 2000) ** (1 / 3))
+    if 2000 * replicate**3 != n:
+        raise SystemExit(f"--n {n}: the settled packing of 2000 grains replicated r^3 times")
+    if not SETTLED.exists():
+        print(f"# preparing {SETTLED} (a main job)", flush=True)
+        main_job(CONFIGS[0], 1000.0, 200.0)
+    steps = max(100, round(atom_steps / n))
+    run = run_config(config, ["-in", ROOT / "bench/in.threads", "-var", "data", SETTLED, "-var",
                               "replicate", replicate, "-var", "steps", steps, "-var",
                               "potentials", POTENTIALS])[-1]
-    return {"rate": run["atoms"] * run["steps"] / run["seconds"],
+    return {"rate": run["atoms"] * run["steps"] / run["seconds"], "steps": run["steps"],
             "bytes": run["mbytes"][1] * 1024**2 * run["procs"] / run["atoms"]}
 
 
@@ -112,7 +120,8 @@ def print_main_job(results, rounds, tau, hold):
               f"{ratio('total'):10.2f}x", flush=True)
 
 
-def print_throughput(results, rounds, steps, n):
+def print_throughput(results, rounds, n):
+    steps = results[CONFIGS[0][0]][0]["steps"]
     print(f"# throughput, N {n}: bench/in.threads, {steps} steps, medians of {rounds} rounds; "
           "efficiency: rate / (cores x rate of 1 rank), within each round")
     print(f"{'configuration':24s} {'Matom-step/s':>12s} {'steps/s':>8s} {'bytes/atom':>10s} "
@@ -135,8 +144,9 @@ def main():
     parser.add_argument("--tau", type=float, default=1000.0, help="main job: ramp time")
     parser.add_argument("--hold", type=float, default=200.0, help="main job: hold time")
     parser.add_argument("--n", type=int, nargs="+", default=[2000, 16000, 128000],
-                        help="throughput: grains (128000: the 16000 packing replicated)")
-    parser.add_argument("--steps", type=int, default=200, help="throughput: timed steps")
+                        help="throughput: grains (2000 r^3)")
+    parser.add_argument("--atom-steps", type=float, default=1e7,
+                        help="throughput: timed steps x grains (at least 100 steps)")
     args = parser.parse_args()
 
     if args.part in ("both", "main-job"):
@@ -147,12 +157,11 @@ def main():
         print_main_job(results, args.rounds, args.tau, args.hold)
     if args.part in ("both", "throughput"):
         for n in args.n:
-            packing(n)
             results = {config[0]: [] for config in CONFIGS}
             for _ in range(args.rounds):
                 for config in CONFIGS:
-                    results[config[0]].append(throughput(config, n, args.steps))
-            print_throughput(results, args.rounds, args.steps, n)
+                    results[config[0]].append(throughput(config, n, args.atom_steps))
+            print_throughput(results, args.rounds, n)
     return 0
 
 
