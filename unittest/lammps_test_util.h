@@ -130,6 +130,18 @@ inline std::string packing(const std::string &newton = "on")
       newton + "\nread_data " GC_TEST_INPUTS "/data.granular\ntimestep 0.001\n";
 }
 
+// three contact laws of the packing's two types with every term (rolling and
+// twisting per type pair, marshall and sds twisting, the 1-2 pair given)
+inline constexpr char THREE_LAWS[] = "pair_coeff 1 1 kn 1000 damp 200 cohesion 0.01 0.02 "
+                                     "tangential 285.7 0.5 0.5 rolling 200 0.3 0.3 "
+                                     "twisting marshall\n"
+                                     "pair_coeff 2 2 kn 800 damp 150 cohesion 0.02 0.01 "
+                                     "tangential 250 0.4 0.6 rolling 150 0.2 0.4 "
+                                     "twisting sds 50 0.1 0.3\n"
+                                     "pair_coeff 1 2 kn 900 damp 170 cohesion 0.015 0.015 "
+                                     "tangential 270 0.45 0.55 rolling 170 0.25 0.35 "
+                                     "twisting sds 40 0.1 0.25\n";
+
 // two grains of diameter d1 (type 1), d2 (type 2), density 6/pi, on the x
 // axis with centres r apart, in a big non-periodic box, not integrated
 inline std::string two_grains(double d1, double d2, double r)

@@ -508,14 +508,7 @@ TEST(Restart, ContinuationMatchesTheUninterruptedRun)
 ------------------------------------------------------------------------- */
 
 // three contact laws (blocks mixing them), and one law for all pairs
-static const char THREE_LAWS[] = "pair_coeff 1 1 kn 1000 damp 200 cohesion 0.01 0.02 "
-                                 "tangential 285.7 0.5 0.5 rolling 200 0.3 0.3 twisting marshall\n"
-                                 "pair_coeff 2 2 kn 800 damp 150 cohesion 0.02 0.01 "
-                                 "tangential 250 0.4 0.6 rolling 150 0.2 0.4 "
-                                 "twisting sds 50 0.1 0.3\n"
-                                 "pair_coeff 1 2 kn 900 damp 170 cohesion 0.015 0.015 "
-                                 "tangential 270 0.45 0.55 rolling 170 0.25 0.35 "
-                                 "twisting sds 40 0.1 0.25\n";
+using GcTest::THREE_LAWS;
 static const char ONE_LAW[] = "pair_coeff * * kn 1000 damp 200 cohesion 0.01 0.02 "
                               "tangential 285.7 0.5 0.5\n"
                               "fix roll all friction/rolling 200 0.3 0.3\n"

@@ -40,14 +40,7 @@ namespace {
 const char NO_FRICTION[] = "pair_coeff * * kn 1000 damp 200 cohesion 0.01 0.02\n";
 const char SLIDING[] = "pair_coeff * * kn 1000 damp 200 cohesion 0.01 0.02 "
                        "tangential 285.7 0.5 0.5\n";
-const char THREE_LAWS[] = "pair_coeff 1 1 kn 1000 damp 200 cohesion 0.01 0.02 "
-                          "tangential 285.7 0.5 0.5 rolling 200 0.3 0.3 twisting marshall\n"
-                          "pair_coeff 2 2 kn 800 damp 150 cohesion 0.02 0.01 "
-                          "tangential 250 0.4 0.6 rolling 150 0.2 0.4 "
-                          "twisting sds 50 0.1 0.3\n"
-                          "pair_coeff 1 2 kn 900 damp 170 cohesion 0.015 0.015 "
-                          "tangential 270 0.45 0.55 rolling 170 0.25 0.35 "
-                          "twisting sds 40 0.1 0.25\n";
+using GcTest::THREE_LAWS;
 // sliding with rolling and twisting from the fixes (defined again after read_restart)
 const char ROLLING_TWISTING_FIXES[] = "fix roll all friction/rolling 200 0.3 0.3\n"
                                       "fix twist all friction/twisting marshall\n";
@@ -268,6 +261,36 @@ TEST(Threads, PerAtomEnergyAndVirialMatchThePlainStyle)
   EXPECT_LE(max_relative_difference(plain, threads), 1e-12);
   // the per-atom energies add up to the global energy
   EXPECT_NEAR(threads[1], threads[0], 1e-12 * std::fabs(threads[0]));
+}
+
+/* ----------------------------------------------------------------------
+   single() of the threaded style (compute pair/local) is that of the plain
+   style: the force and the ten extra quantities of every pair
+------------------------------------------------------------------------- */
+
+TEST(Threads, PairLocalMatchesThePlainStyle)
+{
+  SKIP_WITHOUT_OPENMP();
+  auto run = [](int nthreads) {
+    Lammps lmp;
+    lmp.commands(threaded(nthreads) + packing());
+    lmp.commands(fmt::format("pair_style granular/rognon\n{}"
+                             "compute pl all pair/local force p1 p2 p3 p4 p5 p6 p7 p8 p9 p10\n"
+                             "fix 1 all nve/sphere\n"
+                             "run 20 post no\nrun 0 post no",
+                             THREE_LAWS));
+    const int rows = *static_cast<int *>(
+        lammps_extract_compute(lmp.get(), "pl", LMP_STYLE_LOCAL, LMP_SIZE_ROWS));
+    auto *array = static_cast<double **>(
+        lammps_extract_compute(lmp.get(), "pl", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY));
+    std::vector<double> values;
+    for (int row = 0; row < rows; row++) values.insert(values.end(), array[row], array[row] + 11);
+    return values;
+  };
+  const auto plain = run(0), threads = run(2);
+  ASSERT_EQ(plain.size(), threads.size());
+  EXPECT_GT(plain.size(), 0U);
+  EXPECT_LE(max_relative_difference(plain, threads), TRAJECTORY_TOLERANCE);
 }
 
 /* ----------------------------------------------------------------------
