@@ -78,8 +78,7 @@ def main_job(config, tau, hold):
                                tau, "-var", "hold", hold], keep_settled)
     # the push-off (ended by fix halt), ramp and hold, and a closing run 0
     ramp = max(runs[1:], key=lambda r: r["steps"])
-    return {"ramp": ramp["seconds"], "total": sum(r["seconds"] for r in runs),
-            "steps": ramp["steps"]}
+    return {"ramp": ramp["seconds"], "total": sum(r["seconds"] for r in runs)}
 
 
 def throughput(config, n, atom_steps):

@@ -143,7 +143,7 @@ class PairGranularRognon : public Pair {
   ContactLoop contact_loop() const;
   LoopScope whole_list_scope();
   void report_friction_tallies(const LoopScope &);
-  // the energy and virial of one pair, when more than the global virial is tallied
+  // the per-atom energy and virial of one pair (the plain style: with the global sums)
   virtual void tally_pair(int i, int j, int nlocal, int newton_pair, double evdwl, double fx,
                           double fy, double fz, const double *del, class ThrData *);
 
