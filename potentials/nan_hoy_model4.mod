@@ -3,9 +3,11 @@
 # falls with the ramp time, 0.135 + 0.300 / (1 + 0.098 ln(1 + tau_ramp/2.2e4)).
 # Include after the atoms exist:  include ${potentials}/nan_hoy_model4.mod
 # Overrides: gc_fast, gc_kscale, gc_dtscale, gc_kn, gc_damp, gc_Fc, gc_D, gc_kt,
-# gc_xgt, gc_mu, gc_kr, gc_gr, gc_mur, gc_fncrit, gc_twisting (gc_mu: sliding and
-# marshall twisting; gc_mur: rolling, default gc_mu; gc_fncrit: net, elastic or shifted;
-# gc_twisting: marshall or "sds K G MU").
+# gc_xgt, gc_mu, gc_kr, gc_gr, gc_mur, gc_fncrit, gc_gap_friction, gc_twisting
+# (gc_mu: sliding and marshall twisting; gc_mur: rolling, default gc_mu;
+# gc_fncrit: net, elastic, shifted or "shift A"; gc_gap_friction: yes lets
+# every friction term act across the cohesive gap; gc_twisting: marshall or
+# "sds K G MU").
 # Stiffness scale (doc/Speed_benchmarks.rst): k_n = 1000 gc_kscale, default 3
 # (k_n 3000, calibrated; 1 gives the k_n 1000 of before 16 Dec 2026); the other
 # stiffnesses and the damping scale as gc_kscale^(2/3) and the cohesion range
@@ -38,9 +40,10 @@ variable        gc_kr    index ${gc_kt}
 variable        gc_gr    index 0.5
 variable        gc_mur   index ${gc_mu}
 variable        gc_fncrit index net
+variable        gc_gap_friction index no
 variable        gc_twisting index marshall
 
-pair_style      granular/rognon fncrit ${gc_fncrit}
+pair_style      granular/rognon fncrit ${gc_fncrit} gap_friction ${gc_gap_friction}
 # the contact law in pair_coeff syntax, also for walls:
 #   fix floor all wall/rognon ${gc_law} zplane 0 NULL
 variable        gc_law string "kn ${gc_kn} damp ${gc_damp} cohesion ${gc_Fc} ${gc_D} tangential ${gc_kt} ${gc_xgt} ${gc_mu}"

@@ -215,9 +215,12 @@ void expect_block_is_scalar()
         d = uniform(rng);
         norm += d * d;
       }
-      // overlaps from 1e-6 to 3 % of the radius sum
-      const double r = (block.radi[l] + block.radj[l]) *
+      // overlaps from 1e-6 to 3 % of the radius sum; with contacts across
+      // the gap every third lane within the cohesion range instead
+      double r = (block.radi[l] + block.radj[l]) *
           (1.0 - std::pow(10.0, -6.0 + 4.5 * std::fabs(uniform(rng))));
+      if ((COHESION == COHESION_GAP_CONTACT) && (l % 3 == 2))
+        r = block.radi[l] + block.radj[l] + laws[block.law[l]].range * std::fabs(uniform(rng));
       for (int d = 0; d < 3; d++) {
         block.del[d][l] = del[d] * r / std::sqrt(norm);
         block.vr[d][l] = 0.1 * uniform(rng);
@@ -250,8 +253,8 @@ void expect_block_is_scalar()
       touching_geometry(del, std::sqrt(input.rsq[l]), input.radi[l], input.radj[l], meff, vr, c);
       normal_force<COHESION>(p, c);
       ContactForces out;
-      contact_forces<SLIDING, ROLLING, TWISTING>(p, c, input.radi[l], input.radj[l], wi, wj,
-                                                 history, layout, dt, update, out);
+      contact_forces<SLIDING, ROLLING, TWISTING, COHESION == COHESION_GAP_CONTACT>(
+          p, c, input.radi[l], input.radj[l], wi, wj, history, layout, dt, update, out);
       for (int d = 0; d < 3; d++) {
         EXPECT_EQ(block.force[d][l], out.force[d]) << "lane " << l;
         EXPECT_EQ(block.torque_i[d][l], out.torque_i[d]) << "lane " << l;
@@ -272,18 +275,18 @@ void expect_block_is_scalar()
   }
 }
 
-// every combination of cohesion, sliding, rolling, twisting (the bits of I),
-// each with the per-lane laws and with the one-law kernel
+// every combination of the cohesion mode (I >> 3) and sliding, rolling,
+// twisting (the bits of I), each with the per-lane laws and with the one-law kernel
 template <std::size_t... I> void run_block_tests(std::index_sequence<I...>)
 {
-  (expect_block_is_scalar<(I >> 3) & 1, (I >> 2) & 1, (I >> 1) & 1, I & 1, false>(), ...);
-  (expect_block_is_scalar<(I >> 3) & 1, (I >> 2) & 1, (I >> 1) & 1, I & 1, true>(), ...);
+  (expect_block_is_scalar<int(I >> 3), (I >> 2) & 1, (I >> 1) & 1, I & 1, false>(), ...);
+  (expect_block_is_scalar<int(I >> 3), (I >> 2) & 1, (I >> 1) & 1, I & 1, true>(), ...);
 }
 }    // namespace
 
 TEST(ContactBlock, EveryLaneEqualsTheScalarLawBitForBit)
 {
-  run_block_tests(std::make_index_sequence<16>());
+  run_block_tests(std::make_index_sequence<24>());
 }
 
 TEST(ContactBlock, OnlyALawWithExactlyTheKernelsTermsFitsTheOneLawKernel)

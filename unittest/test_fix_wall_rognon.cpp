@@ -200,16 +200,16 @@ TEST(WallContact, SlidingSpringGrowsThenSaturatesWithTheArmOfThePair)
   // the wall's critical force follows the pair style's fncrit unless given:
   // {pair style's, wall's own (empty: none)} and the F_c multiple it adds
   const std::vector<std::tuple<std::string, std::string, double>> modes = {
-      {"net", "", 0.0},     {"elastic", "", 1.0},      {"shifted", "", 2.0},
-      {"net", "elastic", 1.0}, {"shifted", "net", 0.0}, {"elastic", "shifted", 2.0}};
+      {"net", "", 0.0},        {"elastic", "", 1.0},     {"shifted", "", 2.0},
+      {"net", "elastic", 1.0}, {"shifted", "net", 0.0},  {"elastic", "shifted", 2.0},
+      {"shift 0.7", "", 0.7},  {"net", "shift 1.3", 1.3}};
   for (const auto &[pair_mode, wall_mode, s] : modes) {
     const std::string mode = pair_mode + "/" + wall_mode;
     Lammps lmp;
-    lmp.commands(grain_above_floor(
-        0.5 - delta,
-        fmt::format("kn {} damp {} cohesion {} 0.01 tangential {} {} {}", kn, eta_n0, fc, kt, xgt,
-                    mus),
-        wall_mode.empty() ? "" : "fncrit " + wall_mode));
+    lmp.commands(grain_above_floor(0.5 - delta,
+                                   fmt::format("kn {} damp {} cohesion {} 0.01 tangential {} {} {}",
+                                               kn, eta_n0, fc, kt, xgt, mus),
+                                   wall_mode.empty() ? "" : "fncrit " + wall_mode));
     lmp.commands(fmt::format("pair_style granular/rognon fncrit {}\npair_coeff * * kn 1000 damp "
                              "5\nset atom 1 vy {}",
                              pair_mode, vt));
@@ -230,6 +230,46 @@ TEST(WallContact, SlidingSpringGrowsThenSaturatesWithTheArmOfThePair)
       if (trial > mus * fn0) saturated = true;
     }
     EXPECT_TRUE(saturated) << mode;
+  }
+}
+
+// gap_friction: across the gap to the wall the sliding spring acts without
+// damping up to mu_s |A - 1| F_c (1 + delta/D); the wall follows the pair
+// style's gap_friction and fncrit unless it has its own
+TEST(WallContact, GapFrictionActsAcrossTheGapToTheWall)
+{
+  const double fc = 0.05, range = 0.02, gap = 0.008, kt = 285.7, mus = 0.5, vt = 0.2, dt = 0.001;
+  const double acting = 1.0 - gap / range;
+  // {pair style's settings, the wall's, whether the gap is a contact, A}
+  const std::vector<std::tuple<std::string, std::string, bool, double>> cases = {
+      {"gap_friction yes", "", true, 0.0},
+      {"gap_friction yes fncrit shift 0.4", "", true, 0.4},
+      {"", "gap_friction yes fncrit shifted", true, 2.0},
+      {"gap_friction yes", "gap_friction no", false, 0.0},
+      {"", "", false, 0.0}};
+  for (const auto &[pair_settings, wall_settings, contact, s] : cases) {
+    const std::string what = pair_settings + " / " + wall_settings;
+    Lammps lmp;
+    lmp.commands(grain_above_floor(
+        0.5 + gap,
+        fmt::format("kn 1000 damp 50 cohesion {} {} tangential {} 0.5 {}", fc, range, kt, mus),
+        wall_settings));
+    lmp.commands(fmt::format("pair_style granular/rognon {}\npair_coeff * * kn 1000 damp 5 "
+                             "cohesion 0.01 0.01\nset atom 1 vy {}",
+                             pair_settings, vt));
+    const double flimit = contact ? mus * std::fabs(s - 1.0) * fc * acting : 0.0;
+    for (int nstep = 1; nstep <= 100; nstep++) {
+      lmp.commands("run 1 post no");
+      const double expected = std::min(kt * nstep * dt * vt, flimit);
+      const auto f = lmp.gather("f");
+      ASSERT_NEAR(f[1], -expected, 1e-12) << what << " step " << nstep;
+      ASSERT_NEAR(f[2], -fc * acting, 1e-14) << what;
+      ASSERT_NEAR(lmp.gather("torque")[0], -(0.5 + 0.5 * gap) * expected, 1e-12) << what;
+    }
+    // beyond the range the spring is gone: back across the gap it starts anew
+    lmp.commands(
+        fmt::format("set atom 1 z 0.6\nrun 1 post no\nset atom 1 z {}\nrun 1 post no", 0.5 + gap));
+    EXPECT_NEAR(lmp.gather("f")[1], -std::min(kt * dt * vt, flimit), 1e-12) << what;
   }
 }
 
@@ -532,6 +572,13 @@ TEST(WallBadInput, ErrorsNameTheOffendingWord)
       {"fix w all wall/rognon kn 1000 damp 5 xplane 0 1", "non-periodic x dimension"},
       {"fix w all wall/rognon kn 1000 damp -5 zplane 0 NULL", "damp"},
       {"fix w all wall/rognon kn 1000 damp 5 zplane 0 NULL fncrit maybe", "maybe"},
+      {"fix w all wall/rognon kn 1000 damp 5 zplane 0 NULL fncrit shift -1", "got -1"},
+      {"fix w all wall/rognon kn 1000 damp 5 zplane 0 NULL fncrit shift", "fncrit shift"},
+      {"fix w all wall/rognon kn 1000 damp 5 zplane 0 NULL gap_friction yes",
+       "gap_friction yes needs cohesion across a gap"},
+      {"fix w all wall/rognon kn 1000 damp 5 cohesion 0.01 0 zplane 0 NULL gap_friction yes",
+       "gap_friction yes needs cohesion across a gap"},
+      {"fix w all wall/rognon kn 1000 damp 5 zplane 0 NULL gap_friction often", "often"},
       {"fix w all wall/rognon kn 1000 damp 5 zplane 0 NULL wiggle 0.1 0", "period"},
       {"fix w all wall/rognon kn 1000 damp 5 zplane 0 NULL\nfix_modify w wiggle 0.1", "wiggle"},
       {"fix w all wall/rognon kn 1000 damp 5 zplane 0 NULL bogus 1", "bogus"},

@@ -148,12 +148,13 @@ TEST(SingleContact, ZeroLoadOverlapCarriesNoForce)
 
 // sliding spring with the grains held in place: F_t = -(k_t n dt + eta_t) v_t
 // until the Coulomb limit mu_s F_n0, F_n0 = |F_ne + F_damp + s F_c| with s = 0 (net),
-// 1 (elastic) or 2 (shifted)
+// 1 (elastic), 2 (shifted) or a shift A given as a number
 TEST(SingleContact, TangentialSpringGrowsThenSaturatesAtTheCoulombLimit)
 {
   const double kn = 1000.0, eta_n0 = 50.0, fc = 0.05, kt = 285.7, xgt = 0.5, mus = 0.5;
   const double delta = 0.01, reff = 0.25, meff = 0.5, vt = 0.2, dt = 0.001;
-  const std::map<std::string, double> shift = {{"net", 0.0}, {"elastic", 1.0}, {"shifted", 2.0}};
+  const std::map<std::string, double> shift = {
+      {"net", 0.0}, {"elastic", 1.0}, {"shifted", 2.0}, {"shift 0.37", 0.37}, {"shift 2", 2.0}};
   for (const auto &[mode, s] : shift) {
     Lammps lmp;
     lmp.commands(two_grains(1.0, 1.0, 1.0 - delta));
@@ -218,6 +219,138 @@ TEST(SingleContact, ReopenedContactStartsWithoutSpring)
     EXPECT_DOUBLE_EQ(f[1], f_fresh[1]) << cohesion;
     EXPECT_DOUBLE_EQ(f[0], f_fresh[0]) << cohesion;
     EXPECT_GT(std::fabs(loaded), 1.5 * std::fabs(f_fresh[1])) << "a spring that could be lost";
+  }
+}
+
+/* ----------------------------------------------------------------------
+   gap_friction yes: a pair across the cohesive gap (-D < delta < 0) is a
+   contact whose patch has closed (a = 0): no normal or tangential damping,
+   the springs live on, their limits scale with F_n0 = |A - 1| F_c s,
+   s = 1 + delta/D the fraction of the cohesion acting
+------------------------------------------------------------------------- */
+
+TEST(GapFriction, SlidingSpringAcrossTheGapSaturatesAtTheConventionsLimit)
+{
+  const double fc = 0.05, range = 0.02, gap = 0.008, kt = 285.7, mus = 0.5, vt = 0.2, dt = 0.001;
+  const double acting = 1.0 - gap / range;
+  const std::map<std::string, double> shift = {
+      {"net", 0.0}, {"elastic", 1.0}, {"shifted", 2.0}, {"shift 0.4", 0.4}};
+  for (const auto &[mode, s] : shift) {
+    for (const bool gap_friction : {true, false}) {
+      const std::string what = fmt::format("{} gap_friction {}", mode, gap_friction);
+      Lammps lmp;
+      lmp.commands(two_grains(1.0, 1.0, 1.0 + gap));
+      lmp.commands(fmt::format("pair_style granular/rognon fncrit {} gap_friction {}\n"
+                               "pair_coeff * * kn 1000 damp 50 cohesion {} {} tangential {} 0.5 "
+                               "{}\nvelocity all set 0.0 0.0 0.0\nset atom 2 vy {}\n"
+                               "thermo_style custom step pe\nthermo 1",
+                               mode, gap_friction ? "yes" : "no", fc, range, kt, mus, -vt));
+      const double flimit = gap_friction ? mus * std::fabs(s - 1.0) * fc * acting : 0.0;
+      bool saturated = false;
+      for (int nstep = 1; nstep <= 100; nstep++) {
+        lmp.commands("run 1 post no");
+        const double trial = kt * nstep * dt * vt;    // a = 0: no damping
+        const double expected = std::min(trial, flimit);
+        const auto f = lmp.gather("f");
+        const auto t = lmp.gather("torque");
+        ASSERT_NEAR(f[1], -expected, 1e-12) << what << " step " << nstep;
+        // the cohesion pulls atom 1 towards atom 2 (+x)
+        ASSERT_NEAR(f[0], fc * acting, 1e-14) << what;
+        // arm: from the centre to the middle of the gap
+        ASSERT_NEAR(t[2], -(0.5 + 0.5 * gap) * expected, 1e-12) << what;
+        if (trial > flimit) saturated = true;
+      }
+      EXPECT_TRUE(saturated) << what;
+      const double energy = -fc * (-gap + 0.5 * gap * gap / range) - 0.5 * fc * range;
+      EXPECT_NEAR(lmp.thermo("pe") * 2.0, energy, 1e-15) << what;    // pe per atom
+    }
+  }
+}
+
+// rolling and sds twisting springs act across the gap as well (constant
+// stiffness and damping); Marshall twisting, whose terms scale with a, does not
+TEST(GapFriction, RollingAndSdsTwistingActAcrossTheGapMarshallDoesNot)
+{
+  using LAMMPS_NS::GranularCohesive::cross3;
+  const double fc = 0.05, range = 0.02, gap = 0.008, kt = 285.7, mus = 0.5;
+  const double kr = 100.0, gr = 0.1, mur = 0.5, ktw = 0.02, gtw = 0.005, dt = 0.001;
+  const double fn0 = fc * (1.0 - gap / range), reff = 0.25, arm = 0.5 + 0.5 * gap;
+  const double w1[3] = {-0.3, 0.0, 0.0}, w2[3] = {0.0, 0.0, 0.2}, n[3] = {-1.0, 0.0, 0.0};
+  for (const char *twisting : {"marshall", "sds 0.02 0.005 0.1"}) {
+    Lammps lmp;
+    lmp.commands(two_grains(1.0, 1.0, 1.0 + gap));
+    lmp.commands(fmt::format("pair_style granular/rognon gap_friction yes\n"
+                             "pair_coeff * * kn 1000 damp 50 cohesion {} {} tangential {} 0.5 "
+                             "{}\nfix roll all friction/rolling {} {} {}\n"
+                             "fix twist all friction/twisting {}\n"
+                             "velocity all set 0.0 0.0 0.0\nset atom 1 omega {} {} {}\n"
+                             "set atom 2 omega {} {} {}\nrun 1 post no",
+                             fc, range, kt, mus, kr, gr, mur, twisting, w1[0], w1[1], w1[2], w2[0],
+                             w2[1], w2[2]));
+    // one step of each spring from zero; sliding: v_t = -(R w_1 + R w_2) x n
+    double wsum[3], wrel[3], vt[3], vroll[3];
+    for (int d = 0; d < 3; d++) {
+      wsum[d] = 0.5 * (w1[d] + w2[d]);
+      wrel[d] = w1[d] - w2[d];
+    }
+    cross3(wsum, n, vt);
+    cross3(wrel, n, vroll);
+    const double vtlen = std::sqrt(vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]);
+    const double fslen = std::min(kt * vtlen * dt, mus * fn0);
+    double fs[3], fr[3], nxfs[3], nxfr[3];
+    for (int d = 0; d < 3; d++) {
+      fs[d] = fslen * vt[d] / vtlen;    // -k (-v_t dt), capped
+      fr[d] = -(kr * dt + gr) * reff * vroll[d];
+    }
+    ASSERT_LT(std::sqrt(fr[0] * fr[0] + fr[1] * fr[1] + fr[2] * fr[2]), mur * fn0);
+    cross3(n, fs, nxfs);
+    cross3(n, fr, nxfr);
+    const double rate = wrel[0] * n[0];
+    const bool sds = std::string(twisting) != "marshall";
+    const double moment = sds ? -(ktw * dt + gtw) * rate : 0.0;
+    const auto t = lmp.gather("torque");
+    for (int d = 0; d < 3; d++)
+      EXPECT_NEAR(t[d], -arm * nxfs[d] + reff * nxfr[d] + moment * n[d], 1e-14)
+          << twisting << " torque " << d;
+    EXPECT_GT(std::fabs(nxfr[2]), 1e-3);
+  }
+}
+
+// with gap_friction the springs stay while the pair is within the cohesion
+// range and go once it has left it
+TEST(GapFriction, SpringsLiveAcrossTheGapAndGoBeyondTheRange)
+{
+  const double vt = 0.02;
+  const std::string model = fmt::format("pair_style granular/rognon gap_friction yes\n"
+                                        "pair_coeff * * kn 1000 damp 50 cohesion 0.01 0.1 "
+                                        "tangential 285.7 0.5 0.5\nvelocity all set 0.0 0.0 0.0\n"
+                                        "set atom 2 vy {}\n",
+                                        -vt);
+  std::vector<double> f_fresh;
+  {
+    Lammps fresh;
+    fresh.commands(two_grains(1.0, 1.0, 0.99) + model + "run 1 post no");
+    f_fresh = fresh.gather("f");
+  }
+  for (const double away : {1.05, 1.2}) {
+    Lammps reopened;
+    reopened.commands(two_grains(1.0, 1.0, 0.99) + model + "run 20 post no");
+    // both within the neighbor list (cutoff 1.1 + skin 0.3); 1.05 in the range
+    reopened.commands(fmt::format("set atom 2 x {}\nrun 1 post no", away));
+    const double across = reopened.gather("f")[1];
+    reopened.commands("set atom 2 x 0.99\nrun 1 post no");
+    const auto f = reopened.gather("f");
+    if (away < 1.1) {
+      // across the gap the spring is capped at mu_s F_c (1 + delta/D) and kept:
+      // back in contact it adds that force to a fresh contact's
+      const double cap = 0.5 * 0.01 * (1.0 - 0.05 / 0.1);
+      EXPECT_NEAR(across, -cap, 1e-15) << "friction across the gap";
+      EXPECT_NEAR(f[1], f_fresh[1] - cap, 1e-14) << "the spring was kept";
+    } else {
+      EXPECT_EQ(across, 0.0) << "beyond the range";
+      EXPECT_DOUBLE_EQ(f[1], f_fresh[1]) << "the spring went";
+      EXPECT_DOUBLE_EQ(f[0], f_fresh[0]);
+    }
   }
 }
 
@@ -483,22 +616,57 @@ static const char FULL_MODEL[] = "pair_style granular/rognon\n"
                                  "tangential 250 0.4 0.6\n"
                                  "fix 1 all nve/sphere\n";
 
+// friction across the gap with every term and a shift A (the restart file
+// holds the pair_coeff terms and the settings)
+static const std::string GAP_MODEL = std::string("pair_style granular/rognon fncrit shift 0.6 "
+                                                 "gap_friction yes\n") +
+    GcTest::THREE_LAWS + "fix 1 all nve/sphere\n";
+
 TEST(Parallel, AllRanksAgreeWithOneRank)
 {
-  const auto runs = GcTest::on_one_and_all_ranks(packing() + FULL_MODEL + "run 1000 post no");
-  EXPECT_LE(max_relative_difference(runs.one.x, runs.all.x), 1e-12);
-  EXPECT_LE(max_relative_difference(runs.one.f, runs.all.f), 1e-9);
-  EXPECT_LE(max_relative_difference(runs.one.torque, runs.all.torque), 1e-9);
+  for (const std::string &model : {std::string(FULL_MODEL), GAP_MODEL}) {
+    const auto runs = GcTest::on_one_and_all_ranks(packing() + model + "run 1000 post no");
+    EXPECT_LE(max_relative_difference(runs.one.x, runs.all.x), 1e-12) << model;
+    EXPECT_LE(max_relative_difference(runs.one.f, runs.all.f), 1e-9) << model;
+    EXPECT_LE(max_relative_difference(runs.one.torque, runs.all.torque), 1e-9) << model;
+  }
 }
 
 TEST(Restart, ContinuationMatchesTheUninterruptedRun)
 {
-  const auto runs =
-      GcTest::restart_continuation("rognon", packing() + FULL_MODEL + "run 500 post no",
-                                   "comm_modify vel yes\nfix 1 all nve/sphere", "run 500 post no");
-  EXPECT_LE(max_relative_difference(runs.uninterrupted.x, runs.continued.x), 1e-14);
-  EXPECT_LE(max_relative_difference(runs.uninterrupted.f, runs.continued.f), 1e-12);
-  EXPECT_LE(max_relative_difference(runs.uninterrupted.torque, runs.continued.torque), 1e-12);
+  for (const std::string &model : {std::string(FULL_MODEL), GAP_MODEL}) {
+    const auto runs = GcTest::restart_continuation("rognon", packing() + model + "run 500 post no",
+                                                   "comm_modify vel yes\nfix 1 all nve/sphere",
+                                                   "run 500 post no");
+    EXPECT_LE(max_relative_difference(runs.uninterrupted.x, runs.continued.x), 1e-14) << model;
+    EXPECT_LE(max_relative_difference(runs.uninterrupted.f, runs.continued.f), 1e-12) << model;
+    EXPECT_LE(max_relative_difference(runs.uninterrupted.torque, runs.continued.torque), 1e-12)
+        << model;
+  }
+}
+
+// the restart must bring back gap_friction and the shift: without them the
+// continuation above could still agree, so compare with a run that lacks them
+TEST(Restart, GapFrictionAndShiftComeBack)
+{
+  const GcTest::ScratchFile file("rognon_gap", "restart");
+  const double fc = 0.05, range = 0.02, gap = 0.008, shift = 0.4;
+  {
+    Lammps lmp;
+    lmp.commands(two_grains(1.0, 1.0, 1.0 + gap) +
+                 fmt::format("pair_style granular/rognon fncrit shift {} gap_friction yes\n"
+                             "pair_coeff * * kn 1000 damp 50 cohesion {} {} tangential 285.7 "
+                             "0.5 0.5\nrun 0 post no\nwrite_restart {}",
+                             shift, fc, range, file.path));
+  }
+  Lammps again(GcTest::one_rank());
+  again.commands("read_restart " + file.path + "\ncompute pl all pair/local p5 p6\nrun 0 post no");
+  auto *row = static_cast<double **>(
+      lammps_extract_compute(again.get(), "pl", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY));
+  ASSERT_NE(row, nullptr);
+  EXPECT_NEAR(row[0][0], -gap, 1e-12);
+  // across the gap, F_n0 = |A - 1| F_c (1 + delta/D); without gap_friction single() gives 0
+  EXPECT_NEAR(row[0][1], (1.0 - shift) * fc * (1.0 - gap / range), 1e-15);
 }
 
 /* ----------------------------------------------------------------------
@@ -514,15 +682,17 @@ static const char ONE_LAW[] = "pair_coeff * * kn 1000 damp 200 cohesion 0.01 0.0
                               "fix roll all friction/rolling 200 0.3 0.3\n"
                               "fix twist all friction/twisting marshall\n";
 
-class ContactBlocks : public ::testing::TestWithParam<std::tuple<const char *, const char *>> {};
+class ContactBlocks :
+    public ::testing::TestWithParam<std::tuple<const char *, const char *, const char *>> {};
 
 TEST_P(ContactBlocks, RunBitForBitAsOneContactAtATime)
 {
-  const std::string newton = std::get<0>(GetParam()), laws = std::get<1>(GetParam());
+  const std::string newton = std::get<0>(GetParam()), laws = std::get<1>(GetParam()),
+                    settings = std::get<2>(GetParam());
   auto run = [&](const char *simd) {
     Lammps lmp;
     lmp.commands(packing(newton));
-    lmp.commands(fmt::format("pair_style granular/rognon fncrit elastic simd {}\n{}"
+    lmp.commands(fmt::format("pair_style granular/rognon {} simd {}\n{}"
                              "fix 1 all nve/sphere\n"
                              "group held id <= 20\n"    // lanes with a frozen grain
                              "fix hold held freeze\n"
@@ -530,7 +700,7 @@ TEST_P(ContactBlocks, RunBitForBitAsOneContactAtATime)
                              "thermo 100\n"
                              "neigh_modify every 1 delay 0 check yes\n"
                              "run 1000 post no",
-                             simd, laws));
+                             settings, simd, laws));
     std::vector<double> state = lmp.gather("x");
     for (const char *name : {"v", "omega", "f", "torque"}) {
       const auto values = lmp.gather(name);
@@ -546,9 +716,10 @@ TEST_P(ContactBlocks, RunBitForBitAsOneContactAtATime)
       << "max relative difference " << max_relative_difference(single, blocks);
 }
 
-INSTANTIATE_TEST_SUITE_P(NewtonAndLaws, ContactBlocks,
-                         ::testing::Combine(::testing::Values("on", "off"),
-                                            ::testing::Values(THREE_LAWS, ONE_LAW)));
+INSTANTIATE_TEST_SUITE_P(
+    NewtonAndLaws, ContactBlocks,
+    ::testing::Combine(::testing::Values("on", "off"), ::testing::Values(THREE_LAWS, ONE_LAW),
+                       ::testing::Values("fncrit elastic", "fncrit shift 0.3 gap_friction yes")));
 
 // a barostat asks for the global virial alone at every step, so the loop
 // sums it itself; a per-atom virial on top sends every pair through
@@ -609,7 +780,7 @@ TEST(Restart, UnknownCoefficientLayoutIsAnError)
   if (GcTest::comm_rank() == 0) {
     std::ifstream in(file, std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const int header[3] = {-5, 13, 4};
+    const int header[3] = {-6, 13, 4};
     const std::string pattern(reinterpret_cast<const char *>(header), sizeof(header));
     const auto where = bytes.find(pattern);
     ASSERT_NE(where, std::string::npos) << "no pair restart header in " << file;
@@ -621,27 +792,42 @@ TEST(Restart, UnknownCoefficientLayoutIsAnError)
   MPI_Barrier(MPI_COMM_WORLD);
   Lammps lmp(GcTest::one_rank());
   const std::string message = lmp.error_of("read_restart " + patched);
-  EXPECT_NE(message.find("coefficient layout version 5 with 14 values"), std::string::npos)
+  EXPECT_NE(message.find("coefficient layout version 6 with 14 values"), std::string::npos)
       << message;
 }
 
 // a copy (written by rank 0) of a restart file of the current coefficient
-// layout 5 whose pair block claims the older layout 4 (the same bytes) or 3
-// (without the grow factor that layout 4 added)
+// layout 6 rewritten in an older layout: 5 and 4 store the fncrit shift as a
+// mode (shifted 0, net 1, elastic 2) and have no gap_friction, 3 has no grow
+// factor either
 static void write_older_layout(const std::string &from, const std::string &to, int version)
 {
   MPI_Barrier(MPI_COMM_WORLD);
   if (GcTest::comm_rank() == 0) {
     std::ifstream in(from, std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const int header[3] = {-5, 13, 4};
+    const int header[3] = {-6, 13, 4};
     const auto where =
         bytes.find(std::string(reinterpret_cast<const char *>(header), sizeof(header)));
     ASSERT_NE(where, std::string::npos) << "no pair restart header in " << from;
-    const int claimed = -version;
-    bytes.replace(where, sizeof(int), std::string(reinterpret_cast<const char *>(&claimed), 4));
-    if (version < 4)
-      bytes.erase(where + 5 * sizeof(int), sizeof(double));    // after fncrit and history terms
+    const auto settings = where + sizeof(header);
+    double shift, growth;
+    int history_terms;
+    bytes.copy(reinterpret_cast<char *>(&shift), sizeof(double), settings);
+    bytes.copy(reinterpret_cast<char *>(&history_terms), sizeof(int), settings + sizeof(double));
+    bytes.copy(reinterpret_cast<char *>(&growth), sizeof(double),
+               settings + sizeof(double) + sizeof(int));
+    const int mode = (shift == 2.0) ? 0 : ((shift == 1.0) ? 2 : 1);
+    std::string old_settings;
+    auto append = [&](const void *value, std::size_t size) {
+      old_settings.append(reinterpret_cast<const char *>(value), size);
+    };
+    const int old_header[3] = {-version, 13, 4};
+    append(old_header, sizeof(old_header));
+    append(&mode, sizeof(int));
+    append(&history_terms, sizeof(int));
+    if (version >= 4) append(&growth, sizeof(double));
+    bytes.replace(where, sizeof(header) + 2 * sizeof(double) + 2 * sizeof(int), old_settings);
     std::ofstream(to, std::ios::binary) << bytes;
   }
   MPI_Barrier(MPI_COMM_WORLD);
@@ -662,16 +848,17 @@ TEST(Restart, FncritElasticIsKeptAndOlderLayoutsCannotCarryIt)
                              "0.5\nrun 0 post no\nwrite_restart {}",
                              kn, fc, original.path));
   }
+  const GcTest::ScratchFile layout5("rognon_elastic_layout5", "restart");
   write_older_layout(original.path, old_file.path, 4);
-  {
+  write_older_layout(original.path, layout5.path, 5);
+  for (const std::string &file : {original.path, layout5.path}) {
     Lammps again(GcTest::one_rank());
-    again.commands("read_restart " + original.path +
-                   "\ncompute pl all pair/local p6\nrun 0 post no");
+    again.commands("read_restart " + file + "\ncompute pl all pair/local p6\nrun 0 post no");
     auto *column = static_cast<double *>(
         lammps_extract_compute(again.get(), "pl", LMP_STYLE_LOCAL, LMP_TYPE_VECTOR));
     ASSERT_NE(column, nullptr);
     // at rest: F_n0 = |F_ne + F_c| = the Hertz force alone
-    EXPECT_NEAR(column[0], kn * std::sqrt(reff * delta) * delta, 1e-13);
+    EXPECT_NEAR(column[0], kn * std::sqrt(reff * delta) * delta, 1e-13) << file;
   }
   Lammps old(GcTest::one_rank());
   const std::string message = old.error_of("read_restart " + old_file.path);
@@ -710,6 +897,13 @@ TEST(BadInput, ErrorsNameTheOffendingKeyword)
       {"pair_style granular/rognon bogus", "bogus"},
       {"pair_style granular/rognon fncrit", "fncrit"},
       {"pair_style granular/rognon fncrit maybe", "maybe"},
+      {"pair_style granular/rognon fncrit shift", "fncrit shift"},
+      {"pair_style granular/rognon fncrit shift -0.5",
+       "shift must be a finite number >= 0, got -0.5"},
+      {"pair_style granular/rognon fncrit shift half", "half"},
+      {"pair_style granular/rognon fncrit shift inf", "inf"},
+      {"pair_style granular/rognon gap_friction", "gap_friction"},
+      {"pair_style granular/rognon gap_friction maybe", "maybe"},
       {"pair_style granular/rognon grow 0.9", "grow must be a finite factor >= 1, got 0.9"},
       {"pair_style granular/rognon grow", "grow"},
       {"pair_style granular/rognon simd", "simd"},
@@ -774,6 +968,17 @@ TEST(BadInput, SetupErrors)
     lmp.commands("pair_style granular/rognon\npair_coeff * * kn 1000 damp 10 tangential 1 1 1\n"
                  "run 0 post no\npair_coeff * * kn 1000 damp 10");
     EXPECT_NE(lmp.error_of("run 0").find("before the first run"), std::string::npos);
+  }
+  // friction across a gap needs a gap: cohesion with F_c > 0 and D > 0
+  for (const char *cohesion : {"", "cohesion 0.01 0.0", "cohesion 0.0 0.01"}) {
+    Lammps lmp;
+    lmp.commands(packing());
+    lmp.commands(fmt::format("pair_style granular/rognon gap_friction yes\n"
+                             "pair_coeff * * kn 1000 damp 10 {} tangential 1 1 1",
+                             cohesion));
+    EXPECT_NE(lmp.error_of("run 0").find("gap_friction yes needs cohesion across a gap"),
+              std::string::npos)
+        << cohesion;
   }
 }
 

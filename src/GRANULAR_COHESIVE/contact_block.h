@@ -126,8 +126,8 @@ namespace GranularCohesive {
       double record[7];
       for (int k = 0; k < record_size; k++) record[k] = b.history[k][l];
       ContactForces out;
-      contact_forces<SLIDING, ROLLING, TWISTING>(p, c, b.radi[l], b.radj[l], wi, wj, record, layout,
-                                                 dt, lane_update, out);
+      contact_forces<SLIDING, ROLLING, TWISTING, COHESION == COHESION_GAP_CONTACT>(
+          p, c, b.radi[l], b.radj[l], wi, wj, record, layout, dt, lane_update, out);
       for (int k = 0; k < record_size; k++) b.history[k][l] = record[k];
 
       for (int d = 0; d < 3; d++) {

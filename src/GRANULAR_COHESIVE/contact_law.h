@@ -20,20 +20,17 @@ namespace GranularCohesive {
   // where a rolling or twisting term of a type pair comes from
   enum TermSource { TERM_NONE = 0, TERM_COEFF = 1, TERM_FIX = 2 };
 
-  // which normal force the Coulomb limits of sliding, rolling and twisting
-  // scale with (the values are those of restart files):
-  // shifted |F_ne + F_damp + 2 F_c|, net |F_ne + F_damp|,
-  // elastic |F_ne + F_damp + F_c| (the repulsive part alone)
-  enum FnCrit { FNCRIT_SHIFTED = 0, FNCRIT_NET = 1, FNCRIT_ELASTIC = 2 };
+  // The Coulomb limits of sliding, rolling and twisting scale with
+  // F_n0 = |F_ne + F_damp + A s F_c|, s the fraction of the cohesion acting
+  // (1 in contact, 1 + delta/D across the gap): A is the shift (pair_style
+  // keyword fncrit), with the named values net (0: the net normal force),
+  // elastic (1: its repulsive part alone, Rognon et al.) and shifted (2)
+  constexpr double FNCRIT_NET = 0.0, FNCRIT_ELASTIC = 1.0, FNCRIT_SHIFTED = 2.0;
 
-  // what the convention adds to the net normal force of a pair with
-  // cohesive force fc
-  inline double fncrit_shift(int mode, double fc)
-  {
-    if (mode == FNCRIT_SHIFTED) return 2.0 * fc;
-    if (mode == FNCRIT_ELASTIC) return fc;
-    return 0.0;
-  }
+  // values of the contact loop's COHESION: no cohesion, cohesion across the
+  // gap with the friction terms of a contact inside it only, and cohesion
+  // with every term of a contact across the gap (gap_friction yes)
+  enum CohesionMode { COHESION_NONE = 0, COHESION_GAP_FORCE = 1, COHESION_GAP_CONTACT = 2 };
 
   // contact law of one pair of grain types
   struct ContactParam {
@@ -50,7 +47,7 @@ namespace GranularCohesive {
     double k_twist;        // twisting sds: spring stiffness
     double gamma_twist;    // twisting sds: damping
     double mu_twist;       // twisting sds: friction coefficient
-    double fn0_shift;      // added to the net normal force for the Coulomb limit
+    double fn0_shift;      // A F_c: added to the net normal force for the Coulomb limit
     int cohesion;          // 1 if "cohesion" was given
     int tangential;        // 1 if "tangential" was given
     int rolling;           // TermSource of the rolling term
@@ -71,17 +68,19 @@ namespace GranularCohesive {
     bool attracts_across_gap() const { return attracts() && (range > 0.0); }
   };
 
-  // geometry and kinematics of a touching pair, n from j to i
+  // geometry and kinematics of a touching pair (or, with gap_friction, of
+  // one within the cohesion range), n from j to i
   struct Contact {
     double n[3];     // unit normal
-    double delta;    // overlap > 0
+    double delta;    // overlap > 0 (> -D across the gap)
     double reff;     // R_i R_j / (R_i + R_j); R_i against a wall
     double meff;     // reduced mass; m_i against a wall
     double vr[3];    // v_i - v_j
-    double a;        // contact radius sqrt(R_eff delta)       (set by normal_force)
+    double a;        // contact radius sqrt(R_eff delta), 0 across the gap (set by normal_force)
     double vnn;      // vr . n                                 (set by normal_force)
     double eta_n;    // normal damping coefficient             (set by normal_force)
     double fntot;    // normal force, > 0 repulsive            (set by normal_force)
+    double fn0;      // F_n0 of the Coulomb limits             (set by normal_force)
   };
 
   // where the springs of a contact record sit (the record is sliding 3,
@@ -137,27 +136,44 @@ namespace GranularCohesive {
   }
 
   /* ----------------------------------------------------------------------
-     the normal force F_ne + F_damp of a touching pair
+     the normal force F_ne + F_damp of a touching pair and F_n0 (COHESION:
+     a CohesionMode).  With COHESION_GAP_CONTACT a pair across the gap
+     (-D < delta < 0) is a contact whose patch has closed: a = 0, so the
+     viscoelastic damping (and Marshall's twisting) vanish, and the normal
+     force is the cohesion there
   ------------------------------------------------------------------------- */
 
   template <int COHESION> GC_INLINE void normal_force(const ContactParam &p, Contact &c)
   {
+    if constexpr (COHESION == COHESION_GAP_CONTACT) {
+      const bool gap = c.delta < 0.0;
+      c.a = std::sqrt(c.reff * (gap ? 0.0 : c.delta));
+      c.vnn = dot3(c.vr, c.n);
+      c.eta_n = p.eta_n0 * c.meff * c.a;
+      const double acting = gap ? 1.0 + c.delta / p.range : 1.0;
+      const double fne = gap ? -p.fc * acting : rognon_contact_force(p.kn, c.a, c.delta, p.fc);
+      c.fntot = fne - c.eta_n * c.vnn;
+      c.fn0 = std::fabs(c.fntot + p.fn0_shift * acting);
+      return;
+    }
     c.a = std::sqrt(c.reff * c.delta);
     c.vnn = dot3(c.vr, c.n);
     c.eta_n = p.eta_n0 * c.meff * c.a;
     const double fne = COHESION ? rognon_contact_force(p.kn, c.a, c.delta, p.fc)
                                 : p.kn * c.a * c.delta;
     c.fntot = fne - c.eta_n * c.vnn;
+    c.fn0 = std::fabs(c.fntot + p.fn0_shift);
   }
 
   /* ----------------------------------------------------------------------
      every force and torque of a touching pair after normal_force():
      radi, radj and wi, wj are radii and angular velocities (a wall: radj = 0,
      wj = 0); history is the contact record (nullptr without friction terms);
-     update = false evaluates without changing the springs
+     update = false evaluates without changing the springs.  GAP: the pair
+     may be across the gap (normal_force<COHESION_GAP_CONTACT>)
   ------------------------------------------------------------------------- */
 
-  template <int SLIDING, int ROLLING, int TWISTING>
+  template <int SLIDING, int ROLLING, int TWISTING, int GAP = 0>
   GC_INLINE void contact_forces(const ContactParam &p, const Contact &c, double radi, double radj,
                                 const double *wi, const double *wj, double *history,
                                 const HistoryLayout &layout, double dt, bool update,
@@ -173,7 +189,7 @@ namespace GranularCohesive {
     out.rolling_limit = out.twisting_limit = false;
     if (!(SLIDING || ROLLING || TWISTING)) return;
 
-    const double fn0 = std::fabs(c.fntot + p.fn0_shift);
+    const double fn0 = c.fn0;
 
     if (SLIDING && p.tangential) {
       double vtr[3], nxf[3];
@@ -217,8 +233,11 @@ namespace GranularCohesive {
         g_tw = p.gamma_twist;
         m_crit = p.mu_twist * fn0;
       }
-      out.twisting_limit = angular_spring_dashpot_slider(
-          history[layout.twisting], dot3(wrel, n), k_tw, g_tw, m_crit, dt, update, out.twisting);
+      double &angle = history[layout.twisting];
+      out.twisting_limit = angular_spring_dashpot_slider(angle, dot3(wrel, n), k_tw, g_tw, m_crit,
+                                                         dt, update, out.twisting);
+      // no patch, nothing twisted: a contact that closes again starts untwisted
+      if (GAP && p.twist_marshall && update && (c.a == 0.0)) angle = 0.0;
       for (int d = 0; d < 3; d++) {
         out.torque_i[d] += out.twisting * n[d];
         out.torque_j[d] -= out.twisting * n[d];

@@ -94,13 +94,29 @@ int GranularCohesive::parse_contact_param(LAMMPS *lmp, const std::string &comman
   return iarg;
 }
 
-int GranularCohesive::parse_fncrit(LAMMPS *lmp, const std::string &command, const char *word)
+int GranularCohesive::parse_fncrit(LAMMPS *lmp, const std::string &command, int narg, char **arg,
+                                   int iarg, double &shift)
 {
-  if (strcmp(word, "net") == 0) return FNCRIT_NET;
-  if (strcmp(word, "elastic") == 0) return FNCRIT_ELASTIC;
-  if (strcmp(word, "shifted") == 0) return FNCRIT_SHIFTED;
-  lmp->error->all(FLERR, "{} fncrit must be net, elastic or shifted, got {}", command, word);
-  return FNCRIT_NET;
+  if (iarg >= narg) utils::missing_cmd_args(FLERR, command + " fncrit", lmp->error);
+  const char *word = arg[iarg];
+  if (strcmp(word, "net") == 0) {
+    shift = FNCRIT_NET;
+  } else if (strcmp(word, "elastic") == 0) {
+    shift = FNCRIT_ELASTIC;
+  } else if (strcmp(word, "shifted") == 0) {
+    shift = FNCRIT_SHIFTED;
+  } else if (strcmp(word, "shift") == 0) {
+    if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, command + " fncrit shift", lmp->error);
+    shift = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (!std::isfinite(shift) || (shift < 0.0))
+      lmp->error->all(FLERR, "{} fncrit shift must be a finite number >= 0, got {}", command,
+                      arg[iarg + 1]);
+    return 2;
+  } else {
+    lmp->error->all(FLERR, "{} fncrit must be net, elastic, shifted or shift A, got {}", command,
+                    word);
+  }
+  return 1;
 }
 
 void GranularCohesive::apply_friction_fixes(ContactParam &p, const FixFrictionRolling *rolling,

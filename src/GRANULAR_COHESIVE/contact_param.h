@@ -25,9 +25,11 @@ namespace GranularCohesive {
   int parse_contact_param(LAMMPS *lmp, const std::string &command, int narg, char **arg, int iarg,
                           ContactParam &p);
 
-  // the FnCrit value of the word net, elastic or shifted given to keyword
-  // fncrit of command (an error names any other word)
-  int parse_fncrit(LAMMPS *lmp, const std::string &command, const char *word);
+  // the shift A of keyword fncrit of command from its arguments arg[iarg]...:
+  // net, elastic, shifted (0, 1, 2) or "shift A" with a number A >= 0 (an
+  // error names anything else); returns the number of arguments read
+  int parse_fncrit(LAMMPS *lmp, const std::string &command, int narg, char **arg, int iarg,
+                   double &shift);
 
   // the fixes' rolling and twisting terms (nullptr: no such fix) for a
   // parameter set without terms of its own

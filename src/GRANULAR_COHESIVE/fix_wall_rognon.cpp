@@ -40,13 +40,13 @@ static constexpr double INF = std::numeric_limits<double>::infinity();
 /* ----------------------------------------------------------------------
    fix ID group wall/rognon kn K damp ETA [cohesion ...] [tangential ...]
        [rolling ...] [twisting ...] xplane|yplane|zplane LO HI | region ID
-       [fncrit net|elastic|shifted] [wiggle A PERIOD]
+       [fncrit net|elastic|shifted|shift A] [gap_friction yes|no] [wiggle A PERIOD]
 ------------------------------------------------------------------------- */
 
 FixWallRognon::FixWallRognon(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), axis(0), lo(-INF), hi(INF), region(nullptr), nslots(1),
-    width(HISTORY_SIZE), restart_mismatch(0), fncrit(-1), wiggle(0), amplitude(0.0), period(0.0),
-    wiggle_origin(0.0), history(nullptr), force_flag(0)
+    width(HISTORY_SIZE), restart_mismatch(0), fncrit(-1.0), gap_friction(-1), gap_contact(0),
+    wiggle(0), amplitude(0.0), period(0.0), wiggle_origin(0.0), history(nullptr), force_flag(0)
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
     error->all(FLERR, "Fix wall/rognon requires atom_style sphere");
@@ -63,8 +63,15 @@ FixWallRognon::FixWallRognon(LAMMPS *lmp, int narg, char **arg) :
 
   while (iarg < narg) {
     if (strcmp(arg[iarg], "fncrit") == 0) {
-      if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix wall/rognon fncrit", error);
-      fncrit = GranularCohesive::parse_fncrit(lmp, "Fix wall/rognon", arg[iarg + 1]);
+      iarg +=
+          1 + GranularCohesive::parse_fncrit(lmp, "Fix wall/rognon", narg, arg, iarg + 1, fncrit);
+    } else if (strcmp(arg[iarg], "gap_friction") == 0) {
+      if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix wall/rognon gap_friction", error);
+      gap_friction = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      if (gap_friction && !own.attracts_across_gap())
+        error->all(FLERR,
+                   "Fix wall/rognon gap_friction yes needs cohesion across a gap: give the wall "
+                   "cohesion FC D with FC > 0 and D > 0");
       iarg += 2;
     } else if (strcmp(arg[iarg], "wiggle") == 0) {
       iarg += set_wiggle(narg - iarg, &arg[iarg]);
@@ -182,14 +189,15 @@ void FixWallRognon::init()
 
 void FixWallRognon::apply_friction_fixes()
 {
-  // without the keyword, the critical force rule of the pair style (net without it)
-  int mode = fncrit;
-  if (mode < 0) {
-    const auto *pair = PairGranularRognon::in_use(force);
-    mode = pair ? pair->fncrit() : GranularCohesive::FNCRIT_NET;
-  }
+  // without the keywords, the critical force rule and gap friction of the pair
+  // style (net and no without it); a wall without a cohesion range has no gap
+  const auto *pair = PairGranularRognon::in_use(force);
+  double shift = fncrit;
+  if (shift < 0.0) shift = pair ? pair->fncrit() : GranularCohesive::FNCRIT_NET;
+  gap_contact = (gap_friction < 0) ? (pair && pair->gap_friction()) : gap_friction;
+  if (!own.attracts_across_gap()) gap_contact = 0;
   param = own;
-  param.fn0_shift = GranularCohesive::fncrit_shift(mode, param.fc);
+  param.fn0_shift = shift * param.fc;
   auto rolling = modify->get_fix_by_style("^friction/rolling$");
   auto twisting = modify->get_fix_by_style("^friction/twisting$");
   const auto *fix_rolling = rolling.empty() ? nullptr
@@ -360,7 +368,7 @@ void FixWallRognon::wall_contact(int i, const double *n, double dist, double rwa
   double **f = atom->f;
   const double radi = atom->radius[i];
 
-  if (dist >= radi) {
+  if ((dist >= radi) && !(gap_contact && (dist < radi + param.range))) {
     for (int k = 0; k < HISTORY_SIZE; k++) record[k] = 0.0;
     if (param.attracts_across_gap() && (dist < radi + param.range)) {
       const double fn = rognon_gap_force(param.fc, param.range, radi - dist);
@@ -385,11 +393,17 @@ void FixWallRognon::wall_contact(int i, const double *n, double dist, double rwa
                "radius {} of region {}, which it does not fit",
                atom->tag[i], radi, -rwall, region_id);
   c.meff = atom->rmass[i];
-  normal_force<1>(param, c);
   ContactForces out;
   const HistoryLayout layout{3, 6};
-  contact_forces<1, 1, 1>(param, c, radi, 0.0, atom->omega[i], wwall, record, layout, dt,
-                          history_update, out);
+  if (gap_contact) {
+    normal_force<COHESION_GAP_CONTACT>(param, c);
+    contact_forces<1, 1, 1, 1>(param, c, radi, 0.0, atom->omega[i], wwall, record, layout, dt,
+                               history_update, out);
+  } else {
+    normal_force<COHESION_GAP_FORCE>(param, c);
+    contact_forces<1, 1, 1>(param, c, radi, 0.0, atom->omega[i], wwall, record, layout, dt,
+                            history_update, out);
+  }
   for (int d = 0; d < 3; d++) {
     f[i][d] += out.force[d];
     atom->torque[i][d] += out.torque_i[d];

@@ -60,8 +60,12 @@ class FixWallRognon : public Fix {
   int width;                   // doubles per grain in history
   std::vector<int> slot_of;    // region contact -> its record
   int restart_mismatch;        // 1: per-atom records of another wall style were read
-  int fncrit;    // GranularCohesive::FnCrit, -1 (default): that of pair granular/rognon
-  int wiggle;    // 1: planes oscillate along their normal
+  // fncrit shift A and gap_friction of the fix command; < 0 (the default):
+  // those of pair granular/rognon (without it: net, no)
+  double fncrit;
+  int gap_friction;
+  int gap_contact;    // the walls' pairs within the cohesion range are contacts
+  int wiggle;         // 1: planes oscillate along their normal
   double amplitude, period, wiggle_origin;
   int parse_planes(int, char **, int);
   int parse_region(int, char **, int);

@@ -98,7 +98,8 @@ PairGranularRognon::PairGranularRognon(LAMMPS *lmp) :
   svector = new double[single_extra];
   neighprev = 0;
 
-  fncrit_mode = FNCRIT_NET;
+  fncrit_shift = FNCRIT_NET;
+  gap_contact = 0;
   contact_blocks = DEFAULT_CONTACT_BLOCKS;
   dt = update->dt;
   freeze_group_bit = 0;
@@ -159,20 +160,25 @@ void PairGranularRognon::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style granular/rognon [fncrit net|elastic|shifted] [grow G]
+   pair_style granular/rognon [fncrit net|elastic|shifted|shift A]
+       [gap_friction yes|no] [grow G] [simd yes|no]
 ------------------------------------------------------------------------- */
 
 void PairGranularRognon::settings(int narg, char **arg)
 {
-  fncrit_mode = FNCRIT_NET;
+  fncrit_shift = FNCRIT_NET;
+  gap_contact = 0;
   radius_growth = 1.0;
   contact_blocks = DEFAULT_CONTACT_BLOCKS;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "fncrit") == 0) {
+      iarg +=
+          1 + parse_fncrit(lmp, "Pair_style granular/rognon", narg, arg, iarg + 1, fncrit_shift);
+    } else if (strcmp(arg[iarg], "gap_friction") == 0) {
       if (iarg + 2 > narg)
-        utils::missing_cmd_args(FLERR, "pair_style granular/rognon fncrit", error);
-      fncrit_mode = parse_fncrit(lmp, "Pair_style granular/rognon", arg[iarg + 1]);
+        utils::missing_cmd_args(FLERR, "pair_style granular/rognon gap_friction", error);
+      gap_contact = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else if (strcmp(arg[iarg], "grow") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style granular/rognon grow", error);
@@ -349,6 +355,10 @@ void PairGranularRognon::init_style()
   }
 
   update_pair_flags();
+  if (gap_contact && !any_range)
+    error->all(FLERR,
+               "Pair_style granular/rognon gap_friction yes needs cohesion across a gap: no "
+               "pair_coeff has cohesion FC D with FC > 0 and D > 0");
   apply_friction_fixes();
   dt = update->dt;
 
@@ -469,7 +479,7 @@ double PairGranularRognon::init_one(int i, int j)
     mix_param(i, j);
   }
   Param &p = param[i][j];
-  p.fn0_shift = fncrit_shift(fncrit_mode, p.fc);
+  p.fn0_shift = fncrit_shift * p.fc;
   param[j][i] = p;
   const int n = atom->ntypes + 1;
   shared_law[i * n + j] = shared_law[j * n + i] = first_with_law(i, j);
@@ -627,8 +637,10 @@ void PairGranularRognon::check_radii()
 
 PairGranularRognon::ContactLoop PairGranularRognon::contact_loop() const
 {
-  static constexpr auto loops = make_contact_loops(std::make_index_sequence<32>());
-  const int index = (any_cohesion << 4) | (any_tangential << 3) | (any_rolling << 2) |
+  static constexpr auto loops = make_contact_loops(std::make_index_sequence<48>());
+  int cohesion = any_cohesion ? COHESION_GAP_FORCE : COHESION_NONE;
+  if (any_cohesion && gap_contact) cohesion = COHESION_GAP_CONTACT;
+  const int index = (cohesion << 4) | (any_tangential << 3) | (any_rolling << 2) |
       (any_twisting << 1) | (evflag ? 1 : 0);
   return loops[index];
 }
@@ -835,7 +847,7 @@ void PairGranularRognon::eval(LoopScope &scope)
     }
   };
 
-  // forces and torques of a touching pair with contact radius a and overlap delta
+  // forces and torques of a contact with contact radius a and overlap delta
   auto add_touching_pair = [&](int i, int j, const Param &p, const double *del,
                                const ContactForces &out, double a, double delta) {
     const bool to_j = newton_pair || (j < nlocal);
@@ -859,9 +871,14 @@ void PairGranularRognon::eval(LoopScope &scope)
     add_pair_force(f, i, j, fx, fy, fz, to_j);
 
     if (EVFLAG) {
-      if (eflag_either)
-        evdwl = COHESION ? rognon_contact_energy(p.kn, a, delta, p.fc, p.range)
-                         : 0.4 * p.kn * a * delta * delta;
+      if (eflag_either) {
+        if (!COHESION)
+          evdwl = 0.4 * p.kn * a * delta * delta;
+        else if ((COHESION == COHESION_GAP_CONTACT) && (delta < 0.0))
+          evdwl = rognon_gap_energy(p.fc, p.range, delta);
+        else
+          evdwl = rognon_contact_energy(p.kn, a, delta, p.fc, p.range);
+      }
       tally(i, j, fx, fy, fz, del);
     }
   };
@@ -945,7 +962,8 @@ void PairGranularRognon::eval(LoopScope &scope)
       listed[nlisted] = jj;
       nlisted += interacts ? 1 : 0;
       // friction springs are gone when a contact opens (rare: worth a branch)
-      if (HISTORY && (touch[jj] & !touching)) {
+      const bool in_contact = (COHESION == COHESION_GAP_CONTACT) ? interacts : touching;
+      if (HISTORY && (touch[jj] & !in_contact)) {
         touch[jj] = 0;
         double *history = &allhistory[RECORD * jj];
         for (int k = 0; k < RECORD; k++) history[k] = 0.0;
@@ -968,7 +986,8 @@ void PairGranularRognon::eval(LoopScope &scope)
         const double radj = radius[j];
         const double radsum = radi + radj;
         const Param &p = parami[type[j]];
-        const bool gap = COHESION && (rsq >= radsum * radsum);
+        // across the gap: the cohesive force alone, or a contact (gap_friction)
+        const bool gap = (COHESION == COHESION_GAP_FORCE) && (rsq >= radsum * radsum);
         double *history = HISTORY ? &allhistory[RECORD * jj] : nullptr;
         if (HISTORY && !gap) touch[jj] = 1;
 
@@ -983,8 +1002,8 @@ void PairGranularRognon::eval(LoopScope &scope)
               reduced_mass(mi, rmass[j], maski & freeze_bit, mask[j] & freeze_bit), vi, &v[3 * j],
               c);
           ContactForces out;
-          contact_forces<SLIDING, ROLLING, TWISTING>(p, c, radi, radj, wi, &omega[3 * j], history,
-                                                     springs, timestep, history_update, out);
+          contact_forces<SLIDING, ROLLING, TWISTING, COHESION == COHESION_GAP_CONTACT>(
+              p, c, radi, radj, wi, &omega[3 * j], history, springs, timestep, history_update, out);
           add_touching_pair(i, j, p, del, out, c.a, c.delta);
           continue;
         }
@@ -1039,16 +1058,17 @@ void PairGranularRognon::eval(LoopScope &scope)
 /* ----------------------------------------------------------------------
    restart: a header (minus the layout version, values and flags per
    coefficient set), the global settings, then the coefficients of every set
-   I <= J.  Layout 5 is layout 4 with fncrit elastic (value 2) allowed, so
-   that older readers refuse it; layout 4 adds the radius growth factor
-   (grow) to the settings;
-   layout 3 has the rolling and twisting terms given in pair_coeff
+   I <= J.  Layout 6 stores the fncrit shift A as a number (layouts 1 - 5: a
+   mode, shifted 0, net 1, elastic 2) and adds gap_friction after the growth
+   factor; layout 5 is layout 4 with fncrit elastic allowed, so that older
+   readers refuse it; layout 4 adds the radius growth factor (grow) to the
+   settings; layout 3 has the rolling and twisting terms given in pair_coeff
    (the fixes' values are not stored: the fixes are defined again); layout 2
    has 7 values and 2 flags; files of layout 1 had no header and start with
-   fncrit_mode >= 0.
+   the mode >= 0.
 ------------------------------------------------------------------------- */
 
-static constexpr int RESTART_VERSION = 5;
+static constexpr int RESTART_VERSION = 6;
 static constexpr int RESTART_VALUES = 13, RESTART_FLAGS = 4;
 static constexpr int RESTART_VALUES_V2 = 7, RESTART_FLAGS_V2 = 2;
 enum { RESTART_TWIST_NONE = 0, RESTART_TWIST_MARSHALL = 1, RESTART_TWIST_SDS = 2 };
@@ -1057,9 +1077,10 @@ void PairGranularRognon::write_restart_settings(FILE *fp)
 {
   const int header[3] = {-RESTART_VERSION, RESTART_VALUES, RESTART_FLAGS};
   fwrite(header, sizeof(int), 3, fp);
-  fwrite(&fncrit_mode, sizeof(int), 1, fp);
+  fwrite(&fncrit_shift, sizeof(double), 1, fp);
   fwrite(&history_terms, sizeof(int), 1, fp);
   fwrite(&radius_growth, sizeof(double), 1, fp);
+  fwrite(&gap_contact, sizeof(int), 1, fp);
 }
 
 void PairGranularRognon::read_restart_settings(FILE *fp)
@@ -1068,33 +1089,44 @@ void PairGranularRognon::read_restart_settings(FILE *fp)
   if (comm->me == 0) {
     int first;
     utils::sfread(FLERR, &first, sizeof(int), 1, fp, nullptr, error);
+    const int version = (first < 0) ? -first : 1;
     if (first < 0) {
       int counts[2];
       utils::sfread(FLERR, counts, sizeof(int), 2, fp, nullptr, error);
-      const bool known = ((-first >= 3 && -first <= RESTART_VERSION) &&
+      const bool known = ((version >= 3 && version <= RESTART_VERSION) &&
                           counts[0] == RESTART_VALUES && counts[1] == RESTART_FLAGS) ||
-          (-first == 2 && counts[0] == RESTART_VALUES_V2 && counts[1] == RESTART_FLAGS_V2);
+          (version == 2 && counts[0] == RESTART_VALUES_V2 && counts[1] == RESTART_FLAGS_V2);
       if (!known)
         error->one(FLERR,
                    "Pair granular/rognon: the restart file has coefficient layout version {} with "
                    "{} values and {} flags per set; this version reads layouts 1 to {} ({} and {})",
-                   -first, counts[0], counts[1], RESTART_VERSION, RESTART_VALUES, RESTART_FLAGS);
+                   version, counts[0], counts[1], RESTART_VERSION, RESTART_VALUES, RESTART_FLAGS);
       restart_layout = {counts[0], counts[1]};
-      utils::sfread(FLERR, &fncrit_mode, sizeof(int), 1, fp, nullptr, error);
-    } else
-      fncrit_mode = first;
-    // fncrit elastic exists from layout 5 on
-    const bool known_fncrit = (fncrit_mode == FNCRIT_NET) || (fncrit_mode == FNCRIT_SHIFTED) ||
-        ((fncrit_mode == FNCRIT_ELASTIC) && (-first >= 5));
-    if (!known_fncrit)
-      error->one(FLERR, "Pair granular/rognon: the restart file has an unknown fncrit value {}",
-                 fncrit_mode);
+    }
+    if (version >= 6) {
+      utils::sfread(FLERR, &fncrit_shift, sizeof(double), 1, fp, nullptr, error);
+      if (!std::isfinite(fncrit_shift) || (fncrit_shift < 0.0))
+        error->one(FLERR, "Pair granular/rognon: the restart file has an invalid fncrit shift {}",
+                   fncrit_shift);
+    } else {
+      // the modes of layouts 1 - 5; elastic exists from layout 5 on
+      int mode = first;
+      if (first < 0) utils::sfread(FLERR, &mode, sizeof(int), 1, fp, nullptr, error);
+      constexpr double mode_shift[3] = {FNCRIT_SHIFTED, FNCRIT_NET, FNCRIT_ELASTIC};
+      if ((mode < 0) || (mode > 2) || ((mode == 2) && (version < 5)))
+        error->one(FLERR, "Pair granular/rognon: the restart file has an unknown fncrit value {}",
+                   mode);
+      fncrit_shift = mode_shift[mode];
+    }
     utils::sfread(FLERR, &restart_history_terms, sizeof(int), 1, fp, nullptr, error);
     radius_growth = 1.0;
-    if (-first >= 4) utils::sfread(FLERR, &radius_growth, sizeof(double), 1, fp, nullptr, error);
+    if (version >= 4) utils::sfread(FLERR, &radius_growth, sizeof(double), 1, fp, nullptr, error);
+    gap_contact = 0;
+    if (version >= 6) utils::sfread(FLERR, &gap_contact, sizeof(int), 1, fp, nullptr, error);
   }
-  MPI_Bcast(&fncrit_mode, 1, MPI_INT, 0, world);
+  MPI_Bcast(&fncrit_shift, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&radius_growth, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&gap_contact, 1, MPI_INT, 0, world);
   MPI_Bcast(restart_layout.data(), 2, MPI_INT, 0, world);
   // the history fix is created anew by init_style(), which checks that the
   // friction terms match the record layout of the restart file
@@ -1264,8 +1296,10 @@ double PairGranularRognon::single(int i, int j, int itype, int jtype, double rsq
 
   if (delta <= 0.0) {
     if (!p.attracts() || (delta <= -p.range)) return 0.0;
-    fforce = rognon_gap_force(p.fc, p.range, delta) / r;
-    return rognon_gap_energy(p.fc, p.range, delta);
+    if (!gap_contact) {
+      fforce = rognon_gap_force(p.fc, p.range, delta) / r;
+      return rognon_gap_energy(p.fc, p.range, delta);
+    }
   }
   double **x = atom->x;
   double **omega = atom->omega;
@@ -1273,9 +1307,14 @@ double PairGranularRognon::single(int i, int j, int itype, int jtype, double rsq
   const double meff = reduced_mass(atom->rmass[i], atom->rmass[j], atom->mask[i] & freeze_group_bit,
                                    atom->mask[j] & freeze_group_bit);
   Contact c;
-  touching_contact<1>(i, j, p, del, rsq, radi, radj, meff, atom->v[i], atom->v[j], c);
+  if (gap_contact)
+    touching_contact<COHESION_GAP_CONTACT>(i, j, p, del, rsq, radi, radj, meff, atom->v[i],
+                                           atom->v[j], c);
+  else
+    touching_contact<COHESION_GAP_FORCE>(i, j, p, del, rsq, radi, radj, meff, atom->v[i],
+                                         atom->v[j], c);
   fforce = c.fntot / r;
-  svector[5] = fabs(c.fntot + p.fn0_shift);
+  svector[5] = c.fn0;
 
   // a copy of the contact record (zero if the pair is not listed as touching)
   double history[7] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
@@ -1303,6 +1342,7 @@ double PairGranularRognon::single(int i, int j, int itype, int jtype, double rsq
   svector[3] = sqrt(dot3(out.sliding, out.sliding));
   svector[9] = out.twisting;
 
+  if (delta < 0.0) return rognon_gap_energy(p.fc, p.range, delta);
   return rognon_contact_energy(p.kn, c.a, delta, p.fc, p.range);
 }
 

@@ -46,14 +46,17 @@ class PairGranularRognon : public Pair {
   void transfer_history(double *, double *, int, int) override;
 
   using Param = GranularCohesive::ContactParam;
-  // the Coulomb limit convention (GranularCohesive::FnCrit)
-  int fncrit() const { return fncrit_mode; }
+  // the Coulomb limit convention: the shift A of F_n0 (contact_law.h)
+  double fncrit() const { return fncrit_shift; }
+  // whether pairs within the cohesion range count as contacts (gap_friction)
+  bool gap_friction() const { return gap_contact != 0; }
   // the pair style of the run if it is granular/rognon or its /omp variant
   // (also as a sub-style of hybrid), else nullptr
   static PairGranularRognon *in_use(class Force *);
 
  protected:
-  int fncrit_mode;    // GranularCohesive::FnCrit, see doc/pair_granular_rognon.rst
+  double fncrit_shift;    // the shift A of F_n0, see doc/pair_granular_rognon.rst
+  int gap_contact;        // 1: every friction term acts across the cohesive gap
 
   Param **param;
   double dt;
@@ -147,11 +150,18 @@ class PairGranularRognon : public Pair {
   virtual void tally_pair(int i, int j, int nlocal, int newton_pair, double evdwl, double fx,
                           double fy, double fz, const double *del, class ThrData *);
 
+  // loop I: cohesion mode I >> 4 (GranularCohesive::CohesionMode), then one bit
+  // each for sliding, rolling, twisting and evflag; without friction terms a
+  // contact across the gap is the gap's force alone
+  static constexpr int loop_cohesion(std::size_t index)
+  {
+    return (((index >> 4) == 2) && (((index >> 1) & 7) == 0)) ? 1 : int(index >> 4);
+  }
   template <std::size_t... I>
   static constexpr std::array<ContactLoop, sizeof...(I)>
   make_contact_loops(std::index_sequence<I...>)
   {
-    return {{&PairGranularRognon::eval<int((I >> 4) & 1), int((I >> 3) & 1), int((I >> 2) & 1),
+    return {{&PairGranularRognon::eval<loop_cohesion(I), int((I >> 3) & 1), int((I >> 2) & 1),
                                        int((I >> 1) & 1), int(I & 1)>...}};
   }
   // geometry and kinematics of a touching pair, then its normal force
