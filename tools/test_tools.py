@@ -20,6 +20,7 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "bench")
 import collapse  # noqa: E402
 import gc_analysis  # noqa: E402
 import kinetics  # noqa: E402
+import knob_map  # noqa: E402
 import lammps_runs  # noqa: E402
 import plots  # noqa: E402
 import sensitivity  # noqa: E402
@@ -607,6 +608,41 @@ class SweepAndPlotsTest(unittest.TestCase):
         self.assertEqual(kinetics.barostat_settings(
             "fix b all nph/sphere/ramp iso 0 2e-3 7 ptemp 1e-5 drag 0.5 ramp 10\n"),
             (2e-3, 7.0, 1e-5, 0.5))
+
+    def test_knob_map_of_two_settings(self):
+        argv = ["--models", "1", "4", "--tau", "100", "1000", "10000", "--seeds", "1", "2",
+                "--n", "500", "--hold", "50", "--jobs", "2", "--grid", "gc_fncrit", "net",
+                "shift 0.5", "--lmp", str(self.fake), "--out", str(self.path / "knobs"),
+                "--every", "1000"]
+        self.assertEqual(sweep.main(argv), 0)
+        out = self.path / "map"
+        folder = self.path / "knobs"
+        self.assertEqual(knob_map.main(["--entry", f"shift|net|{folder}:gc_fncrit=net",
+                                        "--entry", f"shift|A 0.5|{folder}:gc_fncrit=shift_0.5",
+                                        "--out", str(out)]), 0)
+        lines = (out / "map.tsv").read_text().splitlines()
+        header = lines[0].split("\t")
+        rows = [dict(zip(header, line.split("\t"))) for line in lines[1:]]
+        self.assertEqual(len(rows), 12)    # 2 settings x 2 models x 3 ramps
+        net = [r for r in rows if r["setting"] == "net" and r["model"] == "4"]
+        # the stand-in: 0.45 - 0.01 log10(tau) + 0.01 (net) + 0.001 seed
+        self.assertAlmostEqual(float(net[0]["phi"]), 0.4415, places=5)
+        self.assertAlmostEqual(float(net[0]["phi_se"]), 0.0005, places=5)
+        for row in net:
+            self.assertAlmostEqual(float(row["fall"]), 0.01, places=5)
+            self.assertAlmostEqual(float(row["creep"]), 0.0, places=6)    # flat in the hold
+            self.assertEqual(row["settled"], "yes")
+            self.assertEqual(row["seeds"], "2")
+        shifted = [r for r in rows if r["setting"] == "A 0.5" and r["model"] == "4"]
+        self.assertAlmostEqual(float(shifted[0]["phi"]), 0.4315, places=5)
+        text = (out / "map.rst").read_text()
+        self.assertIn("Nan & Hoy, model 4", text)
+        self.assertIn("+0.010 +- 0.000", text)
+        flat = (out / "flat.rst").read_text()
+        self.assertIn("+0.000", flat)      # model 1 of the stand-in is flat
+        self.assertGreater((out / "map.png").stat().st_size, 5000)
+        with self.assertRaisesRegex(SystemExit, "not MECHANISM"):
+            knob_map.main(["--entry", "just a folder", "--out", str(out)])
 
     def test_slurm_job_array(self):
         out, script = self.path / "array", self.path / "m.sbatch"
