@@ -21,8 +21,11 @@ For each entry and model the seed means at each tau_ramp give
   shortest ramp, from each run's settle.dat (mean over seeds; '-' without
   run folders), the paper's "still increasing at t = 10 tau_ramp";
 - f_v and the structural voids (N_structural) at each tau_ramp;
-- settled: every run's pressure follows the target late in the hold and phi
-  has stopped (tools/kinetics.py's criterion; '-' without run folders).
+- settled: 'yes' when every run's pressure follows the target late in the
+  hold and phi has stopped there (tools/kinetics.py's criterion), 'creeps'
+  when the pressure follows but phi still rises in some run (the paper's
+  creep), 'no' when the pressure of some run does not follow ('-' without
+  run folders).
 
 map.tsv, map.rst (model 4) and flat.rst (models 1 - 3: their level and
 their change from the shortest to the longest ramp) and map.png (phi against
@@ -89,9 +92,11 @@ def run_details(folder, row):
     tau, hold = table.tau_ramp, float(table.meta["hold"])
     start = np.interp(tau + CREEP_START * hold, time, phi)
     entry = kinetics.run_entry(folder, row)
-    settled = entry["P_dev_late"] <= kinetics.SETTLED_P and \
-        entry["phi_swing"] <= kinetics.SETTLED_PHI
-    return {"creep": float(phi[-1] - start), "settled": settled}
+    if entry["P_dev_late"] > kinetics.SETTLED_P:
+        state = "no"
+    else:
+        state = "yes" if entry["phi_swing"] <= kinetics.SETTLED_PHI else "creeps"
+    return {"creep": float(phi[-1] - start), "settled": state}
 
 
 def summarise(mechanism, setting, folder, rows):
@@ -124,8 +129,8 @@ def summarise(mechanism, setting, folder, rows):
         every = [run_details(folder, r) for r in runs]
         entry["creep"] = (float(np.mean([d["creep"] for d in details]))
                           if details and all(details) else math.nan)
-        entry["settled"] = ("-" if not all(every) else
-                            ("yes" if all(d["settled"] for d in every) else "no"))
+        states = {d["settled"] for d in every} if all(every) else {"-"}
+        entry["settled"] = next(s for s in ("-", "no", "creeps", "yes") if s in states)
         out.append(entry)
     return out
 
