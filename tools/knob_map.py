@@ -6,16 +6,17 @@ Each --entry names one setting and where its runs are:
   tools/knob_map.py --entry "T0|net, T0 1e-6|build/mech/t0:T0=1e-06,gc_fncrit=net" \\
                     --entry "shift A|A 0.01|build/mech/shift:gc_fncrit=shift_0.01" --out DIR
 
-MECHANISM|SETTING|FOLDER[:NAME=VALUE,...]: FOLDER is a sweep folder of
+MECHANISM|SETTING|FOLDER[:NAME=VALUE,...][ + FOLDER...]: FOLDER is a sweep folder of
 tools/sweep.py (results.tsv, and the runs' own folders when they are still
 there) or a results.tsv copied from one; NAME=VALUE keep the rows whose grid
-column NAME has that value (VALUE as the folder names spell it: spaces as _).
+column NAME has that value (VALUE as the folder names spell it: spaces as _);
+several sources joined by " + " make one setting (ramps from two sweeps).
 For each entry and model the seed means at each tau_ramp give
 
 - phi at 1e2 ... 1e5 (mean +- standard error, '(1)' after a single seed);
 - the fall per decade: minus the least-squares slope of phi against
   log10(tau_ramp) over every run of the entry, with its standard error;
-- the largest distance from Nan and Hoy's law of model 4 (their fit, with
+- the largest deviation from Nan and Hoy's law of model 4 (their fit, with
   tau_slow 2.2e4) over the ramps run;
 - the creep in the hold: phi(tau_ramp + hold) - phi(tau_ramp + hold/10) of the
   shortest ramp, from each run's settle.dat (mean over seeds; '-' without
@@ -54,12 +55,12 @@ CREEP_START = 0.1    # creep from tau_ramp + CREEP_START hold to the end of the 
 
 
 def parse_entry(spec):
-    """'MECHANISM|SETTING|FOLDER[:filters]' -> (mechanism, setting, folder, filters)."""
+    """'MECHANISM|SETTING|FOLDER[:filters][ + ...]' -> (mechanism, setting, [(folder, filters)])."""
     parts = spec.split("|")
     if len(parts) != 3 or not all(parts):
         raise SystemExit(f"knob_map: --entry {spec!r} is not MECHANISM|SETTING|FOLDER[:NAME=VALUE]")
-    path, filters = collapse.parse_table(parts[2])
-    return parts[0], parts[1], path, filters
+    sources = [collapse.parse_table(source.strip()) for source in parts[2].split(" + ")]
+    return parts[0], parts[1], sources
 
 
 def rows_of(path, filters):
@@ -99,8 +100,10 @@ def run_details(folder, row):
     return {"creep": float(phi[-1] - start), "settled": state}
 
 
-def summarise(mechanism, setting, folder, rows):
-    """One map row per model of the entry."""
+def summarise(mechanism, setting, runs_of):
+    """One map row per model of the entry; runs_of: [(folder or None, row)]."""
+    rows = [row for _, row in runs_of]
+    folder_of = {id(row): folder for folder, row in runs_of}
     out = []
     for model in sorted({int(r["model"]) for r in rows}):
         runs = [r for r in rows if int(r["model"]) == model]
@@ -125,8 +128,8 @@ def summarise(mechanism, setting, folder, rows):
         entry["paper_dev"] = max(abs(entry[("phi", t)][0] - float(gc_analysis.paper_model4_law(t)))
                                  for t in taus)
         shortest = [r for r in runs if float(r["tau_ramp"]) == taus[0]]
-        details = [run_details(folder, r) for r in shortest]
-        every = [run_details(folder, r) for r in runs]
+        details = [run_details(folder_of[id(r)], r) for r in shortest]
+        every = [run_details(folder_of[id(r)], r) for r in runs]
         entry["creep"] = (float(np.mean([d["creep"] for d in details]))
                           if details and all(details) else math.nan)
         states = {d["settled"] for d in every} if all(every) else {"-"}
@@ -165,7 +168,7 @@ def write(entries, out):
     out.mkdir(parents=True, exist_ok=True)
     model4 = [e for e in entries if e["model"] == 4]
     header = ["mechanism", "setting", "phi 1e2", "phi 1e3", "phi 1e4", "phi 1e5",
-              "fall/decade", "max |phi - paper|", "creep in hold", "f_v, slowest",
+              "fall/decade", "largest dev. from paper", "creep in hold", "f_v, slowest",
               "structural voids", "settled"]
     lines = [paper_line()]
     for e in model4:
@@ -235,12 +238,15 @@ def main(argv=None):
     args = parser.parse_args(argv)
     entries = []
     for spec in args.entry:
-        mechanism, setting, path, filters = parse_entry(spec)
-        folder, rows = rows_of(path, filters)
-        if not rows:
+        mechanism, setting, sources = parse_entry(spec)
+        runs_of = []
+        for path, filters in sources:
+            folder, rows = rows_of(path, filters)
+            runs_of += [(folder, row) for row in rows]
+        if not runs_of:
             print(f"knob_map: no finished runs for {spec}", file=sys.stderr)
             continue
-        entries += summarise(mechanism, setting, folder, rows)
+        entries += summarise(mechanism, setting, runs_of)
     if not entries:
         raise SystemExit("knob_map: no entries with runs")
     write(entries, args.out)

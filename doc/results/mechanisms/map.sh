@@ -10,8 +10,7 @@ entries=(
   "default and conventions|net, F_c 0.05|$K/net_results.tsv"
   "default and conventions|elastic, F_c 0.05|$K/pdamp_results.tsv:pdamp=20"
   "default and conventions|stiffer, k_n 10000|$K/m4_k10_results.tsv"
-  "start temperature T0 (net)|T0 1e-6|$M/t0:gc_fncrit=net,T0=1e-06"
-  "start temperature T0 (net)|T0 1e-6, 1e5 (seed 1)|$M/long:gc_fncrit=net,T0=1e-06"
+  "start temperature T0 (net)|T0 1e-6 (1e5: seed 1)|$M/t0:gc_fncrit=net,T0=1e-06 + $M/long:gc_fncrit=net,T0=1e-06"
   "start temperature T0 (net)|T0 1e-5|$M/t0:gc_fncrit=net,T0=1e-05"
   "start temperature T0 (net)|T0 1e-4|$M/t0:gc_fncrit=net,T0=0.0001"
   "start temperature T0 (net)|elastic, T0 1e-4|$M/t0:gc_fncrit=elastic,T0=0.0001"
@@ -29,12 +28,13 @@ entries=(
   "start density, rolling (elastic, F_c 0.05)|phi_init 0.10|$K/phiinit10_results.tsv"
   "start density, rolling (elastic, F_c 0.05)|phi_init 0.15|$K/phiinit_results.tsv"
   "start density, rolling (elastic, F_c 0.05)|mu_r 0.1|$K/mur_results.tsv"
-  "models 1 - 3 with T0|model 3, T0 1e-6 (seed 1)|$M/flat:T0=1e-06"
+  "models 1 - 3 with T0|models 2, 3: T0 1e-4|$M/flat:T0=0.0001"
+  "models 1 - 3 with T0|model 2, default (pdamp 63)|$K/default_m12_pdamp63_results.tsv:model=2"
   "models 1 - 3 with T0|model 3, default (pdamp 63)|$K/default_pdamp63_results.tsv:model=3"
 )
 args=()
 for entry in "${entries[@]}"; do
-  folder=${entry##*|}; folder=${folder%%:*}
+  folder=${entry##*|}; folder=${folder%%[: ]*}
   # a sweep folder counts once its table is written
   if [ -f "$folder" ] || [ -f "$folder/results.tsv" ]; then args+=(--entry "$entry"); fi
 done
