@@ -151,7 +151,8 @@ namespace GranularCohesive {
       c.vnn = dot3(c.vr, c.n);
       c.eta_n = p.eta_n0 * c.meff * c.a;
       const double acting = gap ? 1.0 + c.delta / p.range : 1.0;
-      const double fne = gap ? -p.fc * acting : rognon_contact_force(p.kn, c.a, c.delta, p.fc);
+      const double fne = gap ? rognon_gap_force(p.fc, p.range, c.delta)
+                             : rognon_contact_force(p.kn, c.a, c.delta, p.fc);
       c.fntot = fne - c.eta_n * c.vnn;
       c.fn0 = std::fabs(c.fntot + p.fn0_shift * acting);
       return;

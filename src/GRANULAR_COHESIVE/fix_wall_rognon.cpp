@@ -368,9 +368,10 @@ void FixWallRognon::wall_contact(int i, const double *n, double dist, double rwa
   double **f = atom->f;
   const double radi = atom->radius[i];
 
-  if ((dist >= radi) && !(gap_contact && (dist < radi + param.range))) {
+  const bool in_range = param.attracts_across_gap() && (dist < radi + param.range);
+  if ((dist >= radi) && !(gap_contact && in_range)) {
     for (int k = 0; k < HISTORY_SIZE; k++) record[k] = 0.0;
-    if (param.attracts_across_gap() && (dist < radi + param.range)) {
+    if (in_range) {
       const double fn = rognon_gap_force(param.fc, param.range, radi - dist);
       for (int d = 0; d < 3; d++) {
         f[i][d] += fn * n[d];
