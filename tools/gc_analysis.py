@@ -139,6 +139,25 @@ def read_grid(path):
     return box, values.reshape(size[2], size[1], size[0])
 
 
+def hold_creep(table, multiples=(1, 2, 10, 100, 1000), decades=(1, 10, 100)):
+    """How phi goes on rising in the hold, against log t (Nan and Hoy's Fig. 1a).
+
+    Returns (points, rates): points [(m, phi(m tau_ramp))] for the multiples
+    the run reaches (linear between rows); rates [(m, dphi/dlog10 t)] for the
+    decades m tau_ramp to 10 m tau_ramp (m in decades) the run covers: the
+    least-squares slope of phi against log10 t over its rows in that decade.
+    """
+    time, phi, tau = table["time"], table["phi"], table.tau_ramp
+    end = time[-1] * (1.0 + 1e-9)
+    points = [(m, float(np.interp(m * tau, time, phi))) for m in multiples if m * tau <= end]
+    rates = []
+    for m in decades:
+        inside = (time >= m * tau) & (time <= 10 * m * tau * (1.0 + 1e-9))
+        if 10 * m * tau <= end and np.count_nonzero(inside) >= 3:
+            rates.append((m, float(np.polyfit(np.log10(time[inside]), phi[inside], 1)[0])))
+    return points, rates
+
+
 def void_sizes(labels):
     """{label: number of subcells} of every void in a label grid."""
     found, counts = np.unique(labels[labels >= 0], return_counts=True)

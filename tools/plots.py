@@ -18,6 +18,11 @@
       taps.png and taps_fit.txt: phi against the number of taps (the tables
       of examples/pouring/in.tap) with Knight's law phi_f - D / (1 + B ln(1 +
       n / tau)), the form of Nan and Hoy's Eq. 1, fitted to each table.
+  tools/plots.py hold run1/settle.dat [run2/settle.dat ...] [--out DIR]
+      hold.png and hold.tsv: phi against t / tau_ramp on a log axis through
+      a long hold (the paper's "still increasing logarithmically slowly at
+      t = 10 tau_ramp"): phi at t = 1, 2, 10, 100, 1000 tau_ramp and the
+      rise per decade of t over each decade after the ramp.
 """
 
 import argparse
@@ -264,6 +269,32 @@ def plot_taps(paths, out):
     print("\n".join(lines))
 
 
+def plot_hold(paths, out):
+    """phi through the hold of each run; hold.tsv with its points and rates."""
+    figure, axis = plt.subplots(figsize=(6.4, 4.8))
+    lines = ["run\ttau_ramp\tt/tau_ramp\tphi\trate_per_decade"]
+    for path in paths:
+        table = gc_analysis.read_table(path)
+        name = path.parent.name if path.parent.name else path.stem
+        late = table["time"] >= 0.1 * table.tau_ramp
+        axis.plot(table["time"][late] / table.tau_ramp, table["phi"][late], lw=1, label=name)
+        points, rates = gc_analysis.hold_creep(table)
+        rate_of = dict(rates)
+        for m, phi in points:
+            rate = f"{rate_of[m]:.5f}" if m in rate_of else "-"
+            lines.append(f"{name}\t{table.tau_ramp:g}\t{m:g}\t{phi:.5f}\t{rate}")
+    axis.axvline(1.0, color="grey", ls=":", lw=1)
+    axis.set_xscale("log")
+    axis.set_xlabel(r"$t / \tau_{ramp}$ (dotted: end of the ramp)")
+    axis.set_ylabel(r"$\phi$")
+    axis.legend(fontsize="small")
+    figure.tight_layout()
+    figure.savefig(out / "hold.png", dpi=110)
+    plt.close(figure)
+    (out / "hold.tsv").write_text("\n".join(lines) + "\n", encoding="utf-8")
+    print("\n".join(lines))
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -283,6 +314,9 @@ def main(argv=None):
     tapping = commands.add_parser("taps", help="phi against taps (examples/pouring/in.tap)")
     tapping.add_argument("tables", type=pathlib.Path, nargs="+")
     tapping.add_argument("--out", type=pathlib.Path, default=pathlib.Path("."))
+    holding = commands.add_parser("hold", help="phi against log t through a long hold")
+    holding.add_argument("tables", type=pathlib.Path, nargs="+")
+    holding.add_argument("--out", type=pathlib.Path, default=pathlib.Path("."))
     args = parser.parse_args(argv)
     if args.command == "run":
         args.out.mkdir(parents=True, exist_ok=True)
@@ -302,6 +336,10 @@ def main(argv=None):
         args.out.mkdir(parents=True, exist_ok=True)
         plot_taps(args.tables, args.out)
         written = ["taps.png", "taps_fit.txt"]
+    elif args.command == "hold":
+        args.out.mkdir(parents=True, exist_ok=True)
+        plot_hold(args.tables, args.out)
+        written = ["hold.png", "hold.tsv"]
     else:
         args.out = args.out or args.folder
         args.out.mkdir(parents=True, exist_ok=True)

@@ -766,5 +766,31 @@ class SweepAndPlotsTest(unittest.TestCase):
         self.assertGreater((out / "voids.png").stat().st_size, 5000)
 
 
+    def test_hold_creep_and_its_figure(self):
+        # phi = 0.4 + 0.01 log10(t / tau) through a hold of 300 tau_ramp
+        tau = 100.0
+        times = np.concatenate([np.linspace(0.0, tau, 11), np.geomspace(tau, 301 * tau, 60)[1:]])
+        phi = np.where(times < tau, 0.05 + 0.35 * times / tau,
+                       0.4 + 0.01 * np.log10(np.maximum(times, tau) / tau))
+        lines = [f"# model 4 n 500 tau_ramp {tau:g} hold {300 * tau:g} P_targ 1e-3 seed 1 dt 0.01",
+                 "# " + " ".join(gc_analysis.COLUMNS)]
+        lines += [f"{t:.9g} {p:.9f} 1e-3 1e-3 0 0 0 0" for t, p in zip(times, phi)]
+        run = self.path / "model4_tau100_seed1"
+        run.mkdir()
+        (run / "settle.dat").write_text("\n".join(lines) + "\n")
+        points, rates = gc_analysis.hold_creep(gc_analysis.read_table(run / "settle.dat"))
+        self.assertEqual([m for m, _ in points], [1, 2, 10, 100])     # 1000 tau_ramp not reached
+        self.assertAlmostEqual(points[2][1], 0.41, delta=2e-5)
+        self.assertAlmostEqual(points[3][1], 0.42, delta=2e-5)
+        self.assertEqual([m for m, _ in rates], [1, 10])               # the decade from 100 not whole
+        for _, rate in rates:
+            self.assertAlmostEqual(rate, 0.01, delta=1e-4)
+        out = self.path / "hold"
+        self.assertEqual(plots.main(["hold", str(run / "settle.dat"), "--out", str(out)]), 0)
+        rows = (out / "hold.tsv").read_text().splitlines()
+        self.assertEqual(rows[1].split("\t"), ["model4_tau100_seed1", "100", "1", "0.40000", "0.01000"])
+        self.assertEqual(rows[-1].split("\t")[-1], "-")
+        self.assertGreater((out / "hold.png").stat().st_size, 5000)
+
 if __name__ == "__main__":
     unittest.main()
