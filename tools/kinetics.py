@@ -157,7 +157,8 @@ def plot(entries, path):
             line = sorted((e for e in ours if e["grid"] == grid), key=lambda e: e["tau_ramp"])
             for axis, x in ((axes[row][0], "tau_ramp"), (axes[row][1], "t_collapse")):
                 drawn = axis.errorbar([e[x] for e in line], [e["phi"] for e in line],
-                                      [e["phi_se"] for e in line], marker="o", ms=4, capsize=2,
+                                      [0.0 if math.isnan(e["phi_se"]) else e["phi_se"]
+                                       for e in line], marker="o", ms=4, capsize=2,
                                       label=grid)
                 loose = [e for e in line if e["settled"] != "yes"]
                 axis.plot([e[x] for e in loose], [e["phi"] for e in loose], "o", ms=6,

@@ -605,6 +605,16 @@ class SweepAndPlotsTest(unittest.TestCase):
         self.assertEqual(float(entry["phi_swing"]), 0.0)
         self.assertEqual(entry["settled"], "yes")
         self.assertGreater((out / "kinetics.png").stat().st_size, 5000)
+        # one seed: no standard error (nan in the table), its point drawn without a bar
+        one = argv[:]
+        one[one.index("--seeds") + 2:one.index("--n")] = []
+        one[one.index(str(self.path / "mass"))] = str(self.path / "one")
+        self.assertEqual(sweep.main(one), 0)
+        self.assertEqual(kinetics.main([str(self.path / "one"), "--out", str(self.path / "k1")]), 0)
+        single = (self.path / "k1/table.tsv").read_text().splitlines()[1].split("\t")
+        self.assertEqual(single[header.index("seeds")], "1")
+        self.assertEqual(single[header.index("phi_se")], "nan")
+        self.assertGreater((self.path / "k1/kinetics.png").stat().st_size, 5000)
         self.assertEqual(kinetics.barostat_settings(
             "fix b all nph/sphere/ramp iso 0 2e-3 7 ptemp 1e-5 drag 0.5 ramp 10\n"),
             (2e-3, 7.0, 1e-5, 0.5))
