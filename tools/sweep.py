@@ -432,7 +432,9 @@ def main(argv=None):
                 f"{r.folder.relative_to(args.out)} {100 * r.progress():.0f}%" for r in active)
                 + f"; {len(todo)} waiting", flush=True)
     rows = write_results(args.out / "results.tsv", runs, grid_names)
-    print(f"sweep: {len(rows)} of {len(runs)} runs in {args.out / 'results.tsv'}", flush=True)
+    done = sum(run.done() for run in runs)
+    print(f"sweep: {done} of {len(runs)} runs done; {args.out / 'results.tsv'} has {len(rows)} "
+          "rows", flush=True)
     return 1 if failed else 0
 
 

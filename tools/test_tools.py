@@ -543,7 +543,11 @@ class SweepAndPlotsTest(unittest.TestCase):
         # a second value into the same folder adds its own rows only
         more = argv[:]
         more[more.index("1e-6")] = "2.50e-6"
-        self.assertEqual(sweep.main(more), 0)
+        printed = io.StringIO()
+        with contextlib.redirect_stdout(printed):
+            self.assertEqual(sweep.main(more), 0)
+        self.assertIn("sweep: 3 of 3 runs done; ", printed.getvalue())
+        self.assertTrue(printed.getvalue().rstrip().endswith("results.tsv has 6 rows"))
         rows = sweep.read_results(self.path / "spell/results.tsv")
         self.assertEqual(sorted({r["ptemp"] for r in rows}), [1e-6, 2.5e-6])
         self.assertEqual(len(rows), 6)
