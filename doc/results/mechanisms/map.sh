@@ -17,7 +17,7 @@ entries=(
   "friction across the gap (net)|gap_friction|$M/gap:gc_gap_friction=yes,T0=0"
   "friction across the gap (net)|gap_friction, T0 1e-6|$M/gap:gc_gap_friction=yes,T0=1e-06"
   "the shift A (package option)|A 0.01|$M/shift:gc_fncrit=shift_0.01,T0=0"
-  "the shift A (package option)|A 0.01, T0 1e-4 (seed 1)|$M/shift:gc_fncrit=shift_0.01,T0=0.0001"
+  "the shift A (package option)|A 0.01, T0 1e-4|$M/shift:gc_fncrit=shift_0.01,T0=0.0001"
   "the shift A (package option)|A 0.01, gap_friction|$M/shiftgap:gc_fncrit=shift_0.01,gc_gap_friction=yes"
   "cohesion (elastic)|F_c 0.01|$K/fc_results.tsv:gc_Fc=0.01"
   "cohesion (elastic)|F_c 0.02|$K/fc_results.tsv:gc_Fc=0.02"
