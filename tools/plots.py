@@ -242,6 +242,23 @@ def plot_settled_tables(paths, out):
         print(line)
 
 
+def save_log_figure(figure, axis, xlabel, ylabel, path):
+    """Log x axis, labels and legend; the figure saved and closed."""
+    axis.set_xscale("log")
+    axis.set_xlabel(xlabel)
+    axis.set_ylabel(ylabel)
+    axis.legend(fontsize="small")
+    figure.tight_layout()
+    figure.savefig(path, dpi=110)
+    plt.close(figure)
+
+
+def write_report(lines, path):
+    """The lines to a text file and to the screen."""
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    print("\n".join(lines))
+
+
 def plot_taps(paths, out):
     figure, axis = plt.subplots(figsize=(6.4, 4.8))
     lines = []
@@ -258,15 +275,8 @@ def plot_taps(paths, out):
                                               fit["tau_slow"]), "-", lw=1, color="grey")
         lines.append(fit_report(f"{path.stem} (phi_f = phi_inf, Delta = -A, tau = tau_slow)",
                                 fit))
-    axis.set_xscale("log")
-    axis.set_xlabel("taps (0 plotted at 0.5)")
-    axis.set_ylabel("phi of the bed")
-    axis.legend(fontsize="small")
-    figure.tight_layout()
-    figure.savefig(out / "taps.png", dpi=110)
-    plt.close(figure)
-    (out / "taps_fit.txt").write_text("\n".join(lines) + "\n", encoding="utf-8")
-    print("\n".join(lines))
+    save_log_figure(figure, axis, "taps (0 plotted at 0.5)", "phi of the bed", out / "taps.png")
+    write_report(lines, out / "taps_fit.txt")
 
 
 def plot_hold(paths, out):
@@ -284,15 +294,9 @@ def plot_hold(paths, out):
             rate = f"{rate_of[m]:.5f}" if m in rate_of else "-"
             lines.append(f"{name}\t{table.tau_ramp:g}\t{m:g}\t{phi:.5f}\t{rate}")
     axis.axvline(1.0, color="grey", ls=":", lw=1)
-    axis.set_xscale("log")
-    axis.set_xlabel(r"$t / \tau_{ramp}$ (dotted: end of the ramp)")
-    axis.set_ylabel(r"$\phi$")
-    axis.legend(fontsize="small")
-    figure.tight_layout()
-    figure.savefig(out / "hold.png", dpi=110)
-    plt.close(figure)
-    (out / "hold.tsv").write_text("\n".join(lines) + "\n", encoding="utf-8")
-    print("\n".join(lines))
+    save_log_figure(figure, axis, r"$t / \tau_{ramp}$ (dotted: end of the ramp)", r"$\phi$",
+                    out / "hold.png")
+    write_report(lines, out / "hold.tsv")
 
 
 def main(argv=None):
