@@ -240,3 +240,5 @@ if(GC_OPENMP)
 endif()
 
 add_test(NAME Tools COMMAND ${GC_PYTHON} ${PROJECT_SOURCE_DIR}/tools/test_tools.py)
+# the calibration tool on a stand-in LAMMPS with a known optimum (Optuna from Debian)
+add_test(NAME Tools:calibrate COMMAND ${GC_PYTHON} ${PROJECT_SOURCE_DIR}/tools/test_calibrate.py)

@@ -1,0 +1,831 @@
+#!/usr/bin/python3
+"""Calibrate in.settle / parameter-set variables against target packing fractions (Optuna).
+
+  tools/calibrate.py --targets T.tsv --space S.tsv --trials 60 --out DIR [--n 1000]
+      [--hold 1000] [--seeds 2231] [--var NAME VALUE ...] [--jobs 1] [--np 1]
+      [--confirm 5] [--storage sqlite|journal] [--slurm FILE]
+
+T.tsv, the targets (a header line, then one target a line; '#' starts a comment):
+    model  tau    phi    tol   [f_v tol_f_v] [N_structural tol_N_structural]
+    4      100    0.435  0.01
+  a '-' in an optional column means no target of that quantity on that line.
+S.tsv, the search space (one variable a line, an optional header 'name ...'):
+    gc_Fc      0.01  1     log                  log-uniform in [0.01, 1]
+    pdrag      0     2     linear               uniform in [0, 2]
+    T0         1e-8  1e-3  log  or 0            exactly 0, or log-uniform
+    gc_fncrit  1e-6  1     log  or net  as "shift {}"   net, or "shift A"
+    gc_twisting choice marshall "sds 1 0.1 0.5" one of the listed values
+  Names are variables of examples/settling/in.settle or potentials/*.mod (what
+  tools/sweep.py takes with --var); 'as' writes the number into a text; a
+  number is used with four significant digits.
+
+A trial picks a value of every variable (define-by-run: the number of an
+'or' variable is drawn only when the 'or' value is not), then runs its
+targets from the cheapest ramp up, each with --seeds, through tools/sweep.py's
+runner: the same folders DIR/runs/<variables>/model<M>_tau<T>_seed<S>/, the
+same skipping of finished runs and continuation from restart files.  The
+objective is the largest |value - target| / tol over the targets run so far;
+after each target the trial reports it, and a trial the pruner (--pruner)
+finds worse than the study's others stops there, before its longer ramps.
+
+The study lives in DIR: study.db (SQLite) or, with --storage journal, the
+journal file study.journal that workers on several machines of a cluster share
+(--slurm FILE writes a job array of --jobs such workers).  --trials counts the
+finished trials DIR holds, so the same command after a kill finishes the
+study: a trial its dead worker left running is retried with the same values,
+and its finished runs are not run again.  study.json holds the settings the
+trials were run with; a second call with other targets, space, n, hold,
+seeds or --var is refused.  The record to commit is DIR/trials.tsv (one row a
+trial: number, state, variables, each target's value, objective); from it
+and study.json a machine without the database rebuilds the study.
+
+At the end: DIR/best.tsv (the best complete trials, best first), with
+--confirm K the K best run with --confirm-seeds more seeds (confirm.tsv: each
+target's mean +- standard error, the objective from the means),
+importances.tsv (Optuna's fANOVA importances), best.png (each best set's
+phi(tau_ramp) against the targets).
+"""
+
+import argparse
+import fcntl
+import json
+import math
+import os
+import pathlib
+import shlex
+import socket
+import sys
+import threading
+import time
+import warnings
+from types import SimpleNamespace
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import gc_analysis  # noqa: E402
+import kinetics  # noqa: E402
+import sweep  # noqa: E402
+
+ROOT = sweep.ROOT
+QUANTITIES = ("phi", "f_v", "N_structural")     # what a target may fix, by results column
+RESULT_COLUMN = {"phi": "phi_settled", "f_v": "f_v", "N_structural": "N_structural"}
+SIGNIFICANT = 4                                   # digits of a value a trial uses
+
+
+class InputError(ValueError):
+    """Bad targets or space file: the message names the file, line and value."""
+
+
+# --------------------------------------------------------------------- inputs
+
+def known_variables():
+    """The variables of in.settle and of every parameter set: what --var may set."""
+    names = set()
+    for path in [ROOT / "examples/settling/in.settle", *sorted((ROOT / "potentials").glob("*.mod"))]:
+        for line in path.read_text(encoding="utf-8").splitlines():
+            words = line.split()
+            if len(words) >= 3 and words[0] == "variable":
+                names.add(words[1])
+    return names - {"model", "tau", "seed", "n"}
+
+
+def file_lines(path):
+    """(line number, words) of the lines of a whitespace table with shell quoting and
+    '#' comments, blank lines skipped."""
+    try:
+        text = pathlib.Path(path).read_text(encoding="utf-8")
+    except OSError as error:
+        raise InputError(f"{path}: cannot be read ({error.strerror})") from None
+    lines = []
+    for number, line in enumerate(text.splitlines(), 1):
+        try:
+            words = shlex.split(line, comments=True)
+        except ValueError as error:
+            raise InputError(f"{path} line {number}: {error}: {line.strip()!r}") from None
+        if words:
+            lines.append((number, words))
+    return lines
+
+
+def number(word, where, what):
+    try:
+        value = float(word)
+    except ValueError:
+        raise InputError(f"{where}: {what} must be a number, got {word!r}") from None
+    if not math.isfinite(value):
+        raise InputError(f"{where}: {what} must be finite, got {word!r}")
+    return value
+
+
+class Target:
+    """One target: a model, a ramp time and the values (with tolerances) it should give."""
+
+    def __init__(self, model, tau, goals):
+        self.model, self.tau, self.goals = model, tau, goals   # goals: {quantity: (value, tol)}
+
+    @property
+    def key(self):
+        return f"m{self.model}_tau{sweep.canonical(self.tau)}"
+
+    def distance(self, values):
+        """Largest |value - goal| / tol of this target's quantities."""
+        return max(abs(values[q] - goal) / tol for q, (goal, tol) in self.goals.items())
+
+
+def read_targets(path):
+    lines = file_lines(path)
+    if not lines:
+        raise InputError(f"{path}: no targets (a header 'model tau phi tol', then one a line)")
+    header_line, header = lines[0]
+    required = ["model", "tau", "phi", "tol"]
+    optional = {q: f"tol_{q}" for q in QUANTITIES[1:]}
+    if header[:4] != required:
+        raise InputError(f"{path} line {header_line}: the header must begin 'model tau phi tol', "
+                         f"got {' '.join(header)!r}")
+    rest = header[4:]
+    for k in range(0, len(rest), 2):
+        if rest[k] not in optional or rest[k + 1:k + 2] != [optional.get(rest[k])]:
+            raise InputError(f"{path} line {header_line}: optional columns come in pairs "
+                             f"{' '.join(f'{q} {t}' for q, t in optional.items())}, got "
+                             f"{' '.join(rest[k:k + 2])!r}")
+    models = sorted(int(p.stem[len("nan_hoy_model"):]) for p in
+                    (ROOT / "potentials").glob("nan_hoy_model*.mod"))
+    targets = []
+    for line, words in lines[1:]:
+        where = f"{path} line {line}"
+        if len(words) != len(header):
+            raise InputError(f"{where}: {len(words)} values, the header names {len(header)}: "
+                             f"{' '.join(words)!r}")
+        row = dict(zip(header, words))
+        if not row["model"].isdigit() or int(row["model"]) not in models:
+            raise InputError(f"{where}: model {row['model']!r} does not exist (potentials/ has "
+                             f"models {', '.join(map(str, models))})")
+        tau = number(row["tau"], where, "tau")
+        if tau <= 0:
+            raise InputError(f"{where}: tau must be positive, got {row['tau']!r}")
+        goals = {}
+        for quantity, tol_name in [("phi", "tol"), *optional.items()]:
+            if quantity not in row or row[quantity] == "-":
+                continue
+            goal = number(row[quantity], where, quantity)
+            tol = number(row[tol_name], where, tol_name)
+            if tol <= 0:
+                raise InputError(f"{where}: {tol_name} must be positive, got {row[tol_name]!r}")
+            if quantity == "phi" and not 0 < goal < 1:
+                raise InputError(f"{where}: phi must lie in (0, 1), got {row['phi']!r}")
+            goals[quantity] = (goal, tol)
+        target = Target(int(row["model"]), tau, goals)
+        if any(t.key == target.key for t in targets):
+            raise InputError(f"{where}: a second target for model {target.model} at tau "
+                             f"{row['tau']}")
+        targets.append(target)
+    if not targets:
+        raise InputError(f"{path}: a header but no targets")
+    # cheapest ramp first: the long ones are run only for trials still promising
+    return sorted(targets, key=lambda t: (t.tau, t.model))
+
+
+def rounded(value, low, high):
+    """value to SIGNIFICANT digits, inside [low, high]."""
+    return min(high, max(low, float(f"{value:.{SIGNIFICANT}g}")))
+
+
+class Parameter:
+    """One variable of the search space."""
+
+    def __init__(self, name, choices=None, low=None, high=None, log=False, alt=None,
+                 template="{}"):
+        self.name, self.choices, self.low, self.high = name, choices, low, high
+        self.log, self.alt, self.template = log, alt, template
+
+    @property
+    def switch(self):
+        """The categorical parameter that chooses between the 'or' value and the range."""
+        return f"{self.name}:or"
+
+    def suggest(self, trial):
+        """The variable's value in a trial, as -var text."""
+        if self.choices is not None:
+            return trial.suggest_categorical(self.name, self.choices)
+        if self.alt is not None and trial.suggest_categorical(self.switch, [False, True]):
+            return self.alt
+        value = rounded(trial.suggest_float(self.name, self.low, self.high, log=self.log),
+                        self.low, self.high)
+        return self.template.format(sweep.canonical(value))
+
+    def params(self, text):
+        """The Optuna parameters that give the value text (a row of trials.tsv)."""
+        if self.choices is not None:
+            return {self.name: text}
+        if self.alt is not None and text == self.alt:
+            return {self.switch: True}
+        prefix, _, suffix = self.template.partition("{}")
+        if not (text.startswith(prefix) and text.endswith(suffix)):
+            raise InputError(f"{self.name}: {text!r} is not of the form {self.template!r}")
+        value = float(text[len(prefix):len(text) - len(suffix)])
+        return {**({self.switch: False} if self.alt is not None else {}), self.name: value}
+
+    def distributions(self):
+        import optuna
+        if self.choices is not None:
+            return {self.name: optuna.distributions.CategoricalDistribution(self.choices)}
+        found = {self.name: optuna.distributions.FloatDistribution(self.low, self.high,
+                                                                   log=self.log)}
+        if self.alt is not None:
+            found[self.switch] = optuna.distributions.CategoricalDistribution([False, True])
+        return found
+
+
+def read_space(path):
+    known = known_variables()
+    parameters = []
+    for line, words in file_lines(path):
+        where = f"{path} line {line}"
+        if words[0] == "name" and not parameters:
+            continue                                            # the header
+        name = words[0]
+        if name not in known:
+            raise InputError(f"{where}: unknown variable {name!r}: not a variable of "
+                             "examples/settling/in.settle or potentials/*.mod (model, tau, seed "
+                             "and n are set by the targets and options)")
+        if any(p.name == name for p in parameters):
+            raise InputError(f"{where}: {name} is given twice")
+        if len(words) >= 2 and words[1] == "choice":
+            if len(words) < 3:
+                raise InputError(f"{where}: {name} choice lists no values")
+            parameters.append(Parameter(name, choices=words[2:]))
+            continue
+        if len(words) < 4:
+            raise InputError(f"{where}: expected 'name low high log|linear [or VALUE] "
+                             f"[as TEXT]' or 'name choice V1 V2 ...', got {' '.join(words)!r}")
+        low, high = number(words[1], where, "low"), number(words[2], where, "high")
+        scale = words[3]
+        if scale not in ("log", "linear"):
+            raise InputError(f"{where}: scale must be log or linear, got {scale!r}")
+        if low >= high:
+            raise InputError(f"{where}: low {words[1]} must be below high {words[2]}")
+        if scale == "log" and low <= 0:
+            raise InputError(f"{where}: a log scale needs low > 0, got {words[1]}")
+        options, k = {}, 4
+        while k < len(words):
+            if words[k] not in ("or", "as") or k + 1 >= len(words) or words[k] in options:
+                raise InputError(f"{where}: after the scale come 'or VALUE' and 'as TEXT' "
+                                 f"(each once), got {' '.join(words[k:])!r}")
+            options[words[k]] = words[k + 1]
+            k += 2
+        template = options.get("as", "{}")
+        if template.count("{}") != 1:
+            raise InputError(f"{where}: 'as' takes a text with one {{}} for the number, got "
+                             f"{template!r}")
+        parameters.append(Parameter(name, low=low, high=high, log=scale == "log",
+                                    alt=options.get("or"), template=template))
+    if not parameters:
+        raise InputError(f"{path}: no variables to search")
+    return parameters
+
+
+# ---------------------------------------------------------------------- runs
+
+def run_settings(args):
+    """The attributes tools/sweep.py's Run takes from its options."""
+    return SimpleNamespace(out=args.out / "runs", n=args.n, hold=args.hold, var=args.var,
+                           dt=None, restart_every=args.restart_every, np=args.np,
+                           lmp=args.lmp, launcher=args.launcher)
+
+
+def complete(runs, jobs):
+    """Run the unfinished runs, jobs at a time; the runs that failed.  A run another worker
+    of the study is running (it holds the lock file of the run's folder) is waited for,
+    not run a second time."""
+    todo, active, failed = list(runs), [], []
+    while todo or active:
+        for run in list(todo):
+            if len(active) >= jobs:
+                break
+            lock = claim(run.folder)
+            if lock is None:
+                continue                                # another worker's: look again later
+            todo.remove(run)
+            if run.done():
+                lock.close()
+                continue
+            run.start()
+            run.lock = lock
+            active.append(run)
+        time.sleep(0.1)
+        for run in [r for r in active if r.process.poll() is not None]:
+            active.remove(run)
+            if not run.finish():
+                failed.append(run)
+            run.lock.close()
+    return failed
+
+
+def claim(folder):
+    """The open lock file of a run's folder, locked for this process (released when it is
+    closed or the process dies), or None while another process holds it."""
+    folder.mkdir(parents=True, exist_ok=True)
+    handle = open(folder / ".lock", "a", encoding="utf-8")
+    try:
+        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        handle.close()
+        return None
+    return handle
+
+
+def target_values(target, runs):
+    """Mean over the runs' seeds of each quantity of the target, its standard error, and
+    whether every run settled (kinetics.py's criterion, late in the hold)."""
+    results = [run.result() for run in runs]
+    values, errors = {}, {}
+    for quantity in QUANTITIES:
+        values[quantity], errors[quantity] = gc_analysis.mean_and_error(
+            r[RESULT_COLUMN[quantity]] for r in results)
+    settled = True
+    for run in runs:
+        table = run.table()
+        _, late, swing = kinetics.hold_stability(table, float(table.meta["P_targ"]))
+        settled &= late <= kinetics.SETTLED_P and swing <= kinetics.SETTLED_PHI
+    return values, errors, settled
+
+
+class Study:
+    """The Optuna study in DIR and what the tool does with it."""
+
+    def __init__(self, args, targets, space):
+        import optuna
+        optuna.logging.set_verbosity(optuna.logging.WARNING)
+        warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
+        self.optuna = optuna
+        self.args, self.targets, self.space = args, targets, space
+        self.worker = f"{socket.gethostname()}:{os.getpid()}"
+        self.lock = threading.Lock()
+        self.check_settings()
+        if args.storage == "journal":
+            path = str(args.out / "study.journal")
+            storage = optuna.storages.JournalStorage(optuna.storages.JournalFileStorage(
+                path, lock_obj=optuna.storages.JournalFileOpenLock(path)))
+        else:
+            storage = f"sqlite:///{args.out / 'study.db'}"
+        sampler = optuna.samplers.TPESampler(seed=args.sampler_seed + args.worker, multivariate=True,
+                                             group=True, constant_liar=True,
+                                             n_startup_trials=args.startup)
+        self.study = optuna.create_study(study_name="calibration", storage=storage,
+                                         sampler=sampler, pruner=self.pruner(),
+                                         direction="minimize", load_if_exists=True)
+        self.rebuild_from_table()
+
+    def pruner(self):
+        kind, value = self.args.pruner
+        if kind == "median":
+            return self.optuna.pruners.MedianPruner(n_startup_trials=self.args.startup)
+        if kind == "threshold":
+            return self.optuna.pruners.ThresholdPruner(upper=value)
+        return self.optuna.pruners.NopPruner()
+
+    def settings(self):
+        """What makes two calls one study (how runs are run may change between calls)."""
+        return {"targets": self.args.targets.read_text(encoding="utf-8"),
+                "space": self.args.space.read_text(encoding="utf-8"),
+                "n": self.args.n, "hold": self.args.hold, "seeds": self.args.seeds,
+                "var": [list(pair) for pair in self.args.var]}
+
+    def check_settings(self):
+        path = self.args.out / "study.json"
+        mine = self.settings()
+        if path.exists():
+            theirs = json.loads(path.read_text(encoding="utf-8"))
+            changed = [key for key in mine if theirs.get(key) != mine[key]]
+            if changed:
+                raise InputError(f"{path}: this study was run with other {', '.join(changed)}; "
+                                 "use another --out for a new study")
+        else:
+            self.args.out.mkdir(parents=True, exist_ok=True)
+            path.write_text(json.dumps(mine, indent=1) + "\n", encoding="utf-8")
+
+    # ------------------------------------------------------------ the record
+    def columns(self):
+        extra = [f"{q}_{t.key}" for t in self.targets for q in t.goals if q != "phi"]
+        return ["number", "state", *(p.name for p in self.space),
+                *(f"phi_{t.key}" for t in self.targets), *extra, "settled", "objective"]
+
+    def rebuild_from_table(self):
+        """A study with no trials but a trials.tsv beside it: the trials of the table."""
+        path = self.args.out / "trials.tsv"
+        if self.study.trials or not path.exists():
+            return
+        states = self.optuna.trial.TrialState
+        rows = sweep.read_rows(path)
+        for row in rows:
+            params, distributions = {}, {}
+            for parameter in self.space:
+                text = sweep.canonical(row[parameter.name])
+                if text == "-":
+                    continue
+                found = parameter.params(text)
+                params.update(found)
+                distributions.update({k: v for k, v in parameter.distributions().items()
+                                      if k in found})
+            worst, intermediate, attrs = 0.0, {}, {}
+            for step, target in enumerate(self.targets):
+                value = row[f"phi_{target.key}"]
+                if isinstance(value, str) or math.isnan(value):
+                    break
+                values = {"phi": value, **{q: row[f"{q}_{target.key}"] for q in target.goals
+                                           if q != "phi"}}
+                attrs[target.key] = values
+                worst = max(worst, target.distance(values))
+                intermediate[step] = worst
+            state = getattr(states, row["state"])
+            attrs["settled"] = row["settled"]
+            self.study.add_trial(self.optuna.trial.create_trial(
+                state=state, params=params, distributions=distributions,
+                value=row["objective"] if state == states.COMPLETE else None,
+                intermediate_values=intermediate, user_attrs=attrs))
+        print(f"calibrate: rebuilt the study from {path} ({len(rows)} trials)", flush=True)
+
+    def point(self, trial):
+        """A finished trial's variables as -var text ('-' for none)."""
+        names = {p.name: p for p in self.space}
+        found = {}
+        for name, parameter in names.items():
+            if parameter.choices is not None:
+                found[name] = trial.params.get(name, "-")
+            elif parameter.alt is not None and trial.params.get(parameter.switch):
+                found[name] = parameter.alt
+            elif name in trial.params:
+                found[name] = parameter.template.format(sweep.canonical(trial.params[name]))
+            else:
+                found[name] = "-"
+        return found
+
+    def write_trials(self):
+        states = self.optuna.trial.TrialState
+        rows = []
+        for trial in self.study.trials:
+            if trial.state == states.RUNNING or trial.user_attrs.get("killed"):
+                continue
+            if trial.state == states.WAITING:
+                continue
+            point = self.point(trial)
+            values = [trial.user_attrs.get(t.key, {}) for t in self.targets]
+            row = [str(trial.number), trial.state.name, *(point[p.name] for p in self.space),
+                   *(f"{v['phi']:.6f}" if "phi" in v else "nan" for v in values)]
+            row += [f"{v[q]:.6g}" if q in v else "nan" for t, v in zip(self.targets, values)
+                    for q in t.goals if q != "phi"]
+            objective = (trial.value if trial.state == states.COMPLETE else
+                         max(trial.intermediate_values.values(), default=math.nan))
+            row += [trial.user_attrs.get("settled", "-"), f"{objective:.4f}"]
+            rows.append(row)
+        write_tsv(self.args.out / "trials.tsv", self.columns(), rows)
+        return rows
+
+    # ------------------------------------------------------------ the trials
+    def finished_count(self):
+        """Trials that count against --trials: finished, failed by their set (not killed),
+        and running in a live worker."""
+        states = self.optuna.trial.TrialState
+        return sum(1 for t in self.study.get_trials(deepcopy=False)
+                   if t.state in (states.COMPLETE, states.PRUNED, states.RUNNING)
+                   or (t.state == states.FAIL and not t.user_attrs.get("killed")))
+
+    def retry_killed(self):
+        """Trials left running by a dead worker of this machine (or all running trials,
+        with --fail-running) fail and are asked again with the same values."""
+        host = socket.gethostname()
+        storage = self.study._storage
+        for trial in self.study.get_trials(deepcopy=False,
+                                           states=(self.optuna.trial.TrialState.RUNNING,)):
+            worker = trial.user_attrs.get("worker", ":0")
+            name, _, pid = worker.rpartition(":")
+            if not self.args.fail_running and (name != host or pid_alive(int(pid))):
+                continue
+            storage.set_trial_user_attr(trial._trial_id, "killed", True)
+            storage.set_trial_state_values(trial._trial_id,
+                                           state=self.optuna.trial.TrialState.FAIL)
+            self.study.enqueue_trial(trial.params, user_attrs={"retry_of": trial.number})
+            print(f"calibrate: trial {trial.number} was left running by {worker}: asked again "
+                  "with its values", flush=True)
+
+    def enqueue(self, texts):
+        """--enqueue NAME=VALUE,... : a first trial with these values (the rest drawn)."""
+        names = {p.name: p for p in self.space}
+        queued = {tuple(sorted(t.params.items())) for t in self.study.trials}
+        for text in texts:
+            params = {}
+            for item in text.split(","):
+                name, _, value = item.partition("=")
+                if name not in names:
+                    raise InputError(f"--enqueue {text!r}: {name!r} is not in {self.args.space}")
+                params.update(names[name].params(value.strip()))
+            if tuple(sorted(params.items())) not in queued:
+                self.study.enqueue_trial(params)
+
+    def objective(self, trial):
+        trial.set_user_attr("worker", self.worker)
+        point = {p.name: p.suggest(trial) for p in self.space}
+        settings = run_settings(self.args)
+        worst, settled = 0.0, True
+        for step, target in enumerate(self.targets):
+            runs = [sweep.Run(settings, target.model, target.tau, seed, point)
+                    for seed in self.args.seeds]
+            failed = complete(runs, 1)
+            if failed:
+                raise RuntimeError(f"run {failed[0].folder} failed (see its log.settle)")
+            values, _, target_settled = target_values(target, runs)
+            settled &= target_settled
+            trial.set_user_attr(target.key, {q: values[q] for q in QUANTITIES})
+            trial.set_user_attr("settled", "yes" if settled else "no")
+            worst = max(worst, target.distance(values))
+            trial.report(worst, step)
+            print(f"calibrate: trial {trial.number} {target.key}: phi {values['phi']:.4f} "
+                  f"(target {target.goals['phi'][0]:.4f}); objective so far {worst:.3f}",
+                  flush=True)
+            if trial.should_prune():
+                raise self.optuna.TrialPruned()
+        return worst
+
+    def work(self):
+        """One worker thread: trials until DIR holds --trials of them."""
+        states = self.optuna.trial.TrialState
+        while True:
+            with self.lock:
+                if self.finished_count() >= self.args.trials:
+                    return
+                trial = self.study.ask()
+            state, value = states.FAIL, None
+            try:
+                value = self.objective(trial)
+                state = states.COMPLETE
+            except self.optuna.TrialPruned:
+                state = states.PRUNED
+            except RuntimeError as error:
+                sys.stderr.write(f"calibrate: trial {trial.number} failed: {error}\n")
+            with self.lock:
+                self.study.tell(trial, value, state=state)
+                self.write_trials()
+            print(f"calibrate: trial {trial.number} {state.name}"
+                  + (f", objective {value:.3f}" if value is not None else ""), flush=True)
+
+    def optimize(self):
+        self.retry_killed()
+        threads = [threading.Thread(target=self.work) for _ in range(self.args.jobs)]
+        for thread in threads:
+            thread.start()
+        for thread in threads:
+            thread.join()
+
+    # ------------------------------------------------------------ the results
+    def best(self, count):
+        complete_trials = [t for t in self.study.trials
+                           if t.state == self.optuna.trial.TrialState.COMPLETE]
+        return sorted(complete_trials, key=lambda t: (t.value, t.number))[:count]
+
+    def write_best(self):
+        best = self.best(self.args.best)
+        rows = [[str(t.number), *(self.point(t)[p.name] for p in self.space),
+                 *(f"{t.user_attrs[x.key]['phi']:.6f}" for x in self.targets),
+                 f"{t.value:.4f}"] for t in best]
+        write_tsv(self.args.out / "best.tsv", ["number", *(p.name for p in self.space),
+                                               *(f"phi_{t.key}" for t in self.targets),
+                                               "objective"], rows)
+        return best
+
+    def confirm(self, best):
+        """The best trials with more seeds: per target mean +- se over all its seeds."""
+        settings = run_settings(self.args)
+        seeds = [*self.args.seeds, *self.args.confirm_seeds]
+        groups = []
+        for trial in best:
+            point = self.point(trial)
+            point = {name: value for name, value in point.items() if value != "-"}
+            groups.append((trial, [[sweep.Run(settings, t.model, t.tau, s, point) for s in seeds]
+                                   for t in self.targets]))
+        failed = complete([run for _, runs in groups for per in runs for run in per],
+                          self.args.jobs)
+        if failed:
+            raise RuntimeError(f"confirmation run {failed[0].folder} failed")
+        rows, confirmed = [], []
+        for trial, runs in groups:
+            entry = {"number": trial.number, "point": self.point(trial), "targets": []}
+            worst = 0.0
+            for target, per in zip(self.targets, runs):
+                values, errors, settled = target_values(target, per)
+                worst = max(worst, target.distance(values))
+                entry["targets"].append((target, values, errors, settled))
+            entry["objective"] = worst
+            confirmed.append(entry)
+            rows.append([str(trial.number), *(entry["point"][p.name] for p in self.space),
+                         *(f"{v['phi']:.4f} +- {e['phi']:.4f}" for _, v, e, _ in entry["targets"]),
+                         "yes" if all(s for *_, s in entry["targets"]) else "no",
+                         str(len(seeds)), f"{worst:.4f}"])
+        confirmed.sort(key=lambda e: e["objective"])
+        rows.sort(key=lambda r: float(r[-1]))
+        write_tsv(self.args.out / "confirm.tsv",
+                  ["number", *(p.name for p in self.space),
+                   *(f"phi_{t.key}" for t in self.targets), "settled", "seeds", "objective"],
+                  rows)
+        return confirmed
+
+    def write_importances(self):
+        complete_trials = self.best(len(self.study.trials))
+        if len(complete_trials) < 4:
+            return None
+        evaluator = self.optuna.importance.FanovaImportanceEvaluator(seed=0)
+        importances = self.optuna.importance.get_param_importances(self.study,
+                                                                   evaluator=evaluator)
+        write_tsv(self.args.out / "importances.tsv", ["parameter", "importance"],
+                  [[name, f"{value:.4f}"] for name, value in importances.items()])
+        return importances
+
+    def plot(self, best, confirmed):
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        models = sorted({t.model for t in self.targets})
+        figure, axes = plt.subplots(1, len(models), figsize=(5 * len(models), 4), squeeze=False)
+        for axis, model in zip(axes[0], models):
+            mine = [t for t in self.targets if t.model == model]
+            taus = [t.tau for t in mine]
+            axis.errorbar(taus, [t.goals["phi"][0] for t in mine],
+                          yerr=[t.goals["phi"][1] for t in mine], fmt="s", color="k",
+                          capsize=4, label="target +- tol")
+            if confirmed:
+                for entry in confirmed:
+                    chosen = [(t.tau, v["phi"], e["phi"]) for t, v, e, _ in entry["targets"]
+                              if t.model == model]
+                    axis.errorbar(*zip(*chosen), marker="o", capsize=2,
+                                  label=f"trial {entry['number']} ({entry['objective']:.2f})")
+            else:
+                for trial in best:
+                    axis.plot(taus, [trial.user_attrs[t.key]["phi"] for t in mine], "o-",
+                              label=f"trial {trial.number} ({trial.value:.2f})")
+            axis.set_xscale("log")
+            axis.set_xlabel("tau_ramp")
+            axis.set_ylabel(f"phi_settled, model {model}")
+            axis.legend(fontsize="x-small")
+        figure.tight_layout()
+        figure.savefig(self.args.out / "best.png", dpi=120)
+        plt.close(figure)
+
+    def report(self):
+        best = self.write_best()
+        confirmed = self.confirm(best[:self.args.confirm]) if self.args.confirm and best else []
+        importances = self.write_importances()
+        if best:
+            self.plot(best[:max(self.args.confirm, 3)], confirmed)
+        counts = {}
+        for trial in self.study.trials:
+            if not trial.user_attrs.get("killed"):
+                counts[trial.state.name] = counts.get(trial.state.name, 0) + 1
+        print("calibrate: " + ", ".join(f"{n} {s.lower()}" for s, n in sorted(counts.items()))
+              + f" trials in {self.args.out}", flush=True)
+        if best:
+            print(f"calibrate: best trial {best[0].number}, objective {best[0].value:.3f}: "
+                  + ", ".join(f"{k} {v}" for k, v in self.point(best[0]).items()), flush=True)
+        if confirmed:
+            print(f"calibrate: confirmed with {1 + len(self.args.confirm_seeds)} seeds: best "
+                  f"trial {confirmed[0]['number']}, objective {confirmed[0]['objective']:.3f}",
+                  flush=True)
+        if importances:
+            print("calibrate: importances " + ", ".join(f"{k} {v:.2f}"
+                                                        for k, v in importances.items()),
+                  flush=True)
+
+
+def pid_alive(pid):
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return pid > 0
+
+
+def write_tsv(path, columns, rows):
+    partial = path.with_name(f".{path.name}.{os.getpid()}")
+    with open(partial, "w", encoding="utf-8") as handle:
+        handle.write("\t".join(columns) + "\n")
+        for row in rows:
+            handle.write("\t".join(row) + "\n")
+    os.replace(partial, path)
+
+
+# ------------------------------------------------------------------ command
+
+def write_slurm_script(args, argv):
+    """A job array of --jobs workers on one journal study."""
+    kept = sweep.without_slurm_options(argv)
+    task = [sys.executable, str(pathlib.Path(__file__).resolve()), *kept, "--jobs", "1"]
+    lines = ["#!/bin/bash", "#SBATCH --job-name=gc-calibrate", f"#SBATCH --array=0-{args.jobs - 1}",
+             f"#SBATCH --ntasks={args.np}", f"#SBATCH --output={args.out}/slurm-%A_%a.out",
+             *(f"#SBATCH --{option}" for option in args.sbatch),
+             f"# {args.jobs} workers of one study (journal storage), written by tools/calibrate.py",
+             "set -euo pipefail", f"cd {shlex.quote(os.getcwd())}",
+             " ".join(map(shlex.quote, task)) + ' --worker "$SLURM_ARRAY_TASK_ID"']
+    args.slurm.write_text("\n".join(lines) + "\n")
+    args.slurm.chmod(0o755)
+
+
+def parse_pruner(text):
+    words = text.split()
+    if words == ["median"] or words == ["none"]:
+        return words[0], None
+    if len(words) == 2 and words[0] == "threshold":
+        try:
+            return "threshold", float(words[1])
+        except ValueError:
+            pass
+    raise argparse.ArgumentTypeError(f"--pruner takes median, none or 'threshold X', got {text!r}")
+
+
+def parse_args(argv):
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--targets", type=pathlib.Path, required=True)
+    parser.add_argument("--space", type=pathlib.Path, required=True)
+    parser.add_argument("--trials", type=int, required=True,
+                        help="finished trials DIR holds when the tool stops")
+    parser.add_argument("--out", type=pathlib.Path, required=True, help="the study's folder")
+    parser.add_argument("--n", type=int, default=1000, help="grains per run")
+    parser.add_argument("--hold", type=float, default=None, help="hold after the ramp (default: "
+                        "the parameter set's gc_hold)")
+    parser.add_argument("--seeds", type=int, nargs="+", default=[2231],
+                        help="seeds of every trial's runs (the objective takes their mean)")
+    parser.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
+                        help="a fixed in.settle variable for every run; repeatable")
+    parser.add_argument("--restart-every", type=int, default=0, metavar="STEPS",
+                        help="restart files every STEPS steps: a killed run continues from them")
+    parser.add_argument("--pruner", type=parse_pruner, default=("median", None),
+                        help="median (default: a trial worse than the median of the others at "
+                        "the same target stops), 'threshold X' (stops above X), none")
+    parser.add_argument("--startup", type=int, default=8,
+                        help="trials drawn at random before TPE, and before the median prunes")
+    parser.add_argument("--sampler-seed", type=int, default=1)
+    parser.add_argument("--worker", type=int, default=0, metavar="K",
+                        help="this worker's number among several on one study: its sampler's "
+                        "seed is --sampler-seed + K (the Slurm array passes its task id)")
+    parser.add_argument("--enqueue", action="append", default=[], metavar="NAME=VALUE,...",
+                        help="a trial with these values first (the others drawn); repeatable")
+    parser.add_argument("--best", type=int, default=10, help="rows of best.tsv")
+    parser.add_argument("--confirm", type=int, default=0, metavar="K",
+                        help="re-run the K best trials with --confirm-seeds")
+    parser.add_argument("--confirm-seeds", type=int, nargs="+", default=None,
+                        help="seeds added by --confirm (default: the next two after --seeds)")
+    parser.add_argument("--storage", choices=("sqlite", "journal"), default="sqlite",
+                        help="sqlite: DIR/study.db; journal: DIR/study.journal (workers on "
+                        "several machines of a shared filesystem)")
+    parser.add_argument("--fail-running", action="store_true",
+                        help="retry every trial the study holds as running (when no worker runs)")
+    sweep.add_run_options(parser, every=60.0)
+    parser.set_defaults(jobs=1)
+    parser.add_argument("--slurm", type=pathlib.Path, metavar="FILE",
+                        help="write a Slurm job array of --jobs workers and stop (journal storage)")
+    parser.add_argument("--sbatch", action="append", default=[], metavar="KEY=VALUE")
+    args = parser.parse_args(argv)
+    if args.trials < 0 or args.jobs < 1 or args.np < 1 or args.n < 2 or args.confirm < 0:
+        parser.error("--trials, --jobs, --np, --n and --confirm must be positive")
+    if args.hold is not None and args.hold < 0:
+        parser.error("--hold must not be negative")
+    if args.slurm and args.storage != "journal":
+        parser.error("--slurm needs --storage journal (workers on several nodes share it)")
+    names = [name for name, _ in args.var]
+    unknown = sorted(set(names) - known_variables())
+    if unknown:
+        parser.error(f"--var {unknown[0]}: not a variable of in.settle or potentials/*.mod")
+    if args.confirm_seeds is None:
+        args.confirm_seeds = [max(args.seeds) + 1, max(args.seeds) + 2]
+    args.out = args.out.resolve()
+    if os.sep in str(args.lmp):
+        args.lmp = args.lmp.resolve()
+    return args
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    args = parse_args(argv)
+    try:
+        targets = read_targets(args.targets)
+        space = read_space(args.space)
+        clash = sorted({p.name for p in space} & {name for name, _ in args.var})
+        if clash:
+            raise InputError(f"{clash[0]} is both searched ({args.space}) and fixed (--var)")
+        if args.slurm:
+            args.out.mkdir(parents=True, exist_ok=True)
+            write_slurm_script(args, argv)
+            print(f"calibrate: wrote {args.slurm}, {args.jobs} workers: sbatch {args.slurm}")
+            return 0
+        study = Study(args, targets, space)
+        study.enqueue(args.enqueue)
+        study.optimize()
+        study.write_trials()
+        study.report()
+    except InputError as error:
+        sys.stderr.write(f"calibrate: {error}\n")
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

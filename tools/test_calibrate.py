@@ -1,0 +1,267 @@
+#!/usr/bin/python3
+"""Tests of tools/calibrate.py with a stand-in for LAMMPS whose optimum is known (run by ctest)."""
+
+import contextlib
+import io
+import os
+import pathlib
+import signal
+import stat
+import subprocess
+import sys
+import tempfile
+import textwrap
+import time
+import unittest
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import calibrate  # noqa: E402
+import sweep  # noqa: E402
+
+TOOL = pathlib.Path(__file__).resolve().parent / "calibrate.py"
+
+# The stand-in's law: model 4 settles at 0.45 + 0.05 log10(F_c / 0.3) - s log10(tau / 100)
+# with s = 0.01 D / 0.005, lowered by 0.2 sqrt(A) under fncrit "shift A" and by 1e-3 per
+# seed mod 3; models 1 - 3 at 0.6.  The targets below are the law at F_c 0.3, D 0.005, net.
+FAKE_LMP = """\
+#!{python}
+import math, os, pathlib, sys, time
+words = sys.argv[1:]
+var = {{words[k + 1]: words[k + 2] for k in range(len(words) - 2) if words[k] == "-var"}}
+tau, hold = float(var["tau"]), float(var.get("hold", "50"))
+if var["model"] == "4":
+    phi = (0.45 + 0.05 * math.log10(float(var.get("gc_Fc", "0.3")) / 0.3)
+           - 0.01 * float(var.get("gc_D", "0.005")) / 0.005 * math.log10(tau / 100))
+    fncrit = var.get("gc_fncrit", "net").split()
+    if fncrit[0] == "shift":
+        phi -= 0.2 * math.sqrt(float(fncrit[1]))
+else:
+    phi = 0.6
+phi -= 1e-3 * (int(var["seed"]) % 3)
+time.sleep(float(os.environ.get("FAKE_SECONDS", "0")))
+rows = ["# model {{}} n {{}} tau_ramp {{}} hold {{}} P_targ 1e-3 seed {{}} dt 0.01".format(
+            var["model"], var["n"], var["tau"], hold, var["seed"]),
+        "# time phi P_target P f_v N_dv N_structural largest"]
+for k in range(11):
+    t = (tau + hold) * k / 10
+    p = 1e-3 * min(1.0, t / tau)
+    rows.append(f"{{t:g}} {{0.05 + (phi - 0.05) * min(1.0, t / tau):.6f}} {{p:g}} {{p:g}} 0.01 1 0 1")
+pathlib.Path("settle.dat").write_text("\\n".join(rows) + "\\n")
+pathlib.Path(words[words.index("-log") + 1]).write_text("stand-in\\n")
+with open({calls!r}, "a") as calls:
+    calls.write(os.getcwd() + "\\n")
+"""
+
+TARGETS = """\
+model tau phi tol
+4 100 0.45 0.005
+4 1000 0.44 0.005
+4 1e4 0.43 0.005
+"""
+
+SPACE = """\
+name        low   high  scale
+gc_Fc       0.01  1     log
+gc_D        5e-4  0.05  log
+gc_fncrit   1e-4  1     log  or net  as "shift {}"
+"""
+
+
+class CalibrateTest(unittest.TestCase):
+    def setUp(self):
+        self.folder = tempfile.TemporaryDirectory()
+        self.path = pathlib.Path(self.folder.name)
+        self.calls = self.path / "calls"
+        self.fake = self.path / "fake_lmp"
+        self.fake.write_text(FAKE_LMP.format(python=sys.executable, calls=str(self.calls)))
+        self.fake.chmod(self.fake.stat().st_mode | stat.S_IEXEC)
+        self.targets = self.write("targets.tsv", TARGETS)
+        self.space = self.write("space.tsv", SPACE)
+        self.out = self.path / "study"
+
+    def tearDown(self):
+        self.folder.cleanup()
+
+    def write(self, name, text):
+        path = self.path / name
+        path.write_text(text)
+        return path
+
+    def argv(self, trials, *extra, out=None):
+        return ["--targets", str(self.targets), "--space", str(self.space), "--trials",
+                str(trials), "--out", str(out or self.out), "--n", "500", "--hold", "50",
+                "--lmp", str(self.fake), "--startup", "5", *extra]
+
+    def calibrate(self, trials, *extra):
+        output = io.StringIO()
+        with contextlib.redirect_stdout(output):
+            code = calibrate.main(self.argv(trials, *extra))
+        self.assertEqual(code, 0, output.getvalue())
+        return output.getvalue()
+
+    def trials(self):
+        return sweep.read_rows(self.out / "trials.tsv")
+
+    def run_folders(self):
+        return self.calls.read_text().split() if self.calls.exists() else []
+
+    def assert_no_run_twice(self):
+        folders = self.run_folders()
+        self.assertEqual(len(folders), len(set(folders)), "a finished run was run again")
+
+    def test_finds_the_known_optimum(self):
+        self.calibrate(40, "--pruner", "none")
+        best = sweep.read_rows(self.out / "best.tsv")
+        self.assertLess(best[0]["objective"], 1.0, best[0])
+        self.assertEqual(best[0]["gc_fncrit"], "net")
+        self.assertAlmostEqual(best[0]["gc_Fc"] / 0.3, 1.0, delta=0.3)
+        self.assertAlmostEqual(best[0]["gc_D"] / 0.005, 1.0, delta=0.3)
+        rows = self.trials()
+        self.assertEqual(len(rows), 40)
+        self.assertEqual({r["state"] for r in rows}, {"COMPLETE"})
+        # the objective is the worst target's distance in units of its tolerance
+        row = rows[7]
+        law = [0.45 + 0.05 * __import__("math").log10(row["gc_Fc"] / 0.3) - 0.01 * row["gc_D"]
+               / 0.005 * k - 0.002 for k in range(3)]     # seed 2231: -0.002
+        if row["gc_fncrit"] != "net":
+            law = [phi - 0.2 * float(row["gc_fncrit"].split()[1]) ** 0.5 for phi in law]
+        self.assertAlmostEqual(row["objective"], max(abs(p - q) / 0.005 for p, q in zip(
+            law, (0.45, 0.44, 0.43))), delta=2e-3)
+        self.assertGreater((self.out / "best.png").stat().st_size, 5000)
+        importances = sweep.read_rows(self.out / "importances.tsv")
+        self.assertEqual({r["parameter"] for r in importances},
+                         {"gc_Fc", "gc_D", "gc_fncrit:or"})
+        self.assert_no_run_twice()
+
+    def test_a_second_call_finishes_the_study_and_runs_nothing_twice(self):
+        self.calibrate(4)
+        first = len(self.run_folders())
+        self.calibrate(4)
+        self.assertEqual(len(self.run_folders()), first, "a finished trial was evaluated again")
+        self.calibrate(6)
+        self.assertEqual(len(self.trials()), 6)
+        self.assert_no_run_twice()
+
+    def test_resume_after_a_kill(self):
+        env = dict(os.environ, FAKE_SECONDS="0.3")
+        process = subprocess.Popen([sys.executable, str(TOOL), *self.argv(6)], env=env,
+                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                   start_new_session=True)
+        deadline = time.time() + 120
+        while time.time() < deadline and len(self.run_folders()) < 5:
+            time.sleep(0.1)
+        os.killpg(process.pid, signal.SIGKILL)
+        process.wait()
+        killed_at = len(self.run_folders())
+        self.assertGreaterEqual(killed_at, 5)
+        self.assertLess(len(self.trials()) if (self.out / "trials.tsv").exists() else 0, 6)
+        output = self.calibrate(6)
+        self.assertIn("left running by", output)
+        rows = self.trials()
+        self.assertEqual(len(rows), 6)
+        self.assertTrue({r["state"] for r in rows} <= {"COMPLETE", "PRUNED"})
+        self.assert_no_run_twice()
+
+    def test_two_workers_share_one_study(self):
+        argv = self.argv(10, "--storage", "journal")
+        env = dict(os.environ, FAKE_SECONDS="0.05")
+        workers = [subprocess.Popen([sys.executable, str(TOOL), *argv, "--worker", str(k)],
+                                    env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+                   for k in range(2)]
+        outputs = [w.communicate(timeout=300)[0].decode() for w in workers]
+        for worker, output in zip(workers, outputs):
+            self.assertEqual(worker.returncode, 0, output)
+        # both worked, and together they ran no trial twice
+        self.assertTrue(all("objective so far" in output for output in outputs))
+        numbers = [int(r["number"]) for r in self.trials()]
+        self.assertEqual(len(numbers), len(set(numbers)))
+        self.assertIn(len(numbers), (10, 11))       # a worker may start one as the other ends
+        self.assert_no_run_twice()
+
+    def test_pruning_stops_a_bad_trial_before_its_long_ramp(self):
+        self.calibrate(3, "--pruner", "threshold 3", "--enqueue", "gc_Fc=0.01,gc_D=0.005,"
+                       "gc_fncrit=net")
+        bad = self.trials()[0]
+        self.assertEqual(bad["gc_Fc"], 0.01)
+        self.assertEqual(bad["state"], "PRUNED")
+        self.assertEqual(str(bad["phi_m4_tau10000"]), "nan")
+        self.assertGreater(bad["objective"], 3)
+        tau_1e4 = [f for f in self.run_folders() if "gc_Fc=0.01," in f and "tau10000" in f]
+        self.assertEqual(tau_1e4, [], "the pruned trial ran its longest ramp")
+
+    def test_the_study_is_rebuilt_from_its_table(self):
+        self.calibrate(5)
+        table = (self.out / "trials.tsv").read_text()
+        best = (self.out / "best.tsv").read_text()
+        calls = len(self.run_folders())
+        (self.out / "study.db").unlink()
+        output = self.calibrate(5)
+        self.assertIn("rebuilt the study", output)
+        self.assertEqual(len(self.run_folders()), calls)
+        self.assertEqual((self.out / "trials.tsv").read_text(), table)
+        self.assertEqual((self.out / "best.tsv").read_text(), best)
+        self.calibrate(7)
+        self.assertEqual(len(self.trials()), 7)
+
+    def test_confirmation_with_more_seeds(self):
+        self.calibrate(6, "--confirm", "2", "--enqueue", "gc_Fc=0.3,gc_D=0.005,gc_fncrit=net")
+        rows = sweep.read_rows(self.out / "confirm.tsv")
+        self.assertEqual(len(rows), 2)
+        self.assertEqual(rows[0]["seeds"], 3)
+        # seeds 2231, 2232, 2233: offsets 2, 0, 1 thousandths, mean 0.449 +- 0.000577
+        self.assertEqual(rows[0]["phi_m4_tau100"], "0.4490 +- 0.0006")
+        self.assertAlmostEqual(rows[0]["objective"], 0.2, places=3)
+
+    def test_a_changed_study_is_refused(self):
+        self.calibrate(2)
+        with contextlib.redirect_stderr(io.StringIO()) as errors:
+            self.assertEqual(calibrate.main(self.argv(2, "--var", "T0", "1e-4")), 2)
+        self.assertIn("other var", errors.getvalue())
+
+    def test_bad_input_is_named(self):
+        cases = [
+            ("space", "gc_foo 1 2 log\n", "line 1: unknown variable 'gc_foo'"),
+            ("space", "gc_Fc 1 0.1 log\n", "line 1: low 1 must be below high 0.1"),
+            ("space", "gc_Fc 0 1 log\n", "line 1: a log scale needs low > 0, got 0"),
+            ("space", "gc_Fc 0.1 1 cubic\n", "line 1: scale must be log or linear, got 'cubic'"),
+            ("space", "gc_Fc 0.1 x log\n", "line 1: high must be a number, got 'x'"),
+            ("space", "gc_fncrit 1e-6 1 log as shift\n", "line 1: 'as' takes a text with one {}"),
+            ("targets", "", "no targets"),
+            ("targets", "model tau phi tol\n", "a header but no targets"),
+            ("targets", "model tau phi\n4 100 0.4\n", "line 1: the header must begin"),
+            ("targets", "model tau phi tol\n4 100 0.4\n", "line 2: 3 values, the header names 4"),
+            ("targets", "model tau phi tol\n7 100 0.4 0.01\n", "line 2: model '7' does not exist"),
+            ("targets", "model tau phi tol\n4 1e2 abc 0.01\n", "line 2: phi must be a number, "
+             "got 'abc'"),
+            ("targets", "model tau phi tol\n4 100 0.4 0\n", "line 2: tol must be positive"),
+            ("targets", "model tau phi tol\n4 100 0.4 0.01\n4 1e2 0.4 0.01\n",
+             "line 3: a second target for model 4 at tau 1e2"),
+        ]
+        for kind, text, message in cases:
+            with self.subTest(message):
+                path = self.write(f"bad_{kind}.tsv", text)
+                argv = self.argv(1, out=self.path / "bad")
+                argv[argv.index(f"--{kind}") + 1] = str(path)
+                with contextlib.redirect_stderr(io.StringIO()) as errors:
+                    self.assertEqual(calibrate.main(argv), 2)
+                self.assertIn(f"{path}", errors.getvalue())
+                self.assertIn(message, errors.getvalue())
+        with contextlib.redirect_stderr(io.StringIO()), self.assertRaises(SystemExit):
+            calibrate.main(self.argv(1, "--var", "gc_nothing", "1"))
+        self.assertEqual(self.run_folders(), [])
+
+    def test_slurm_array_of_workers(self):
+        script = self.path / "study.sbatch"
+        self.calibrate(3, "--storage", "journal", "--jobs", "4", "--slurm", str(script),
+                       "--sbatch", "time=24:00:00")
+        text = script.read_text()
+        self.assertIn("#SBATCH --array=0-3", text)
+        self.assertIn("#SBATCH --time=24:00:00", text)
+        self.assertIn("--storage journal", text)
+        self.assertTrue(text.rstrip().endswith('--jobs 1 --worker "$SLURM_ARRAY_TASK_ID"'))
+        self.assertNotIn("--slurm", text)
+        self.assertEqual(self.run_folders(), [])
+
+
+if __name__ == "__main__":
+    unittest.main()
