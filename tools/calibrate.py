@@ -454,7 +454,8 @@ class Study:
             elif parameter.alt is not None and trial.params.get(parameter.switch):
                 found[name] = parameter.alt
             elif name in trial.params:
-                found[name] = parameter.template.format(sweep.canonical(trial.params[name]))
+                value = rounded(trial.params[name], parameter.low, parameter.high)
+                found[name] = parameter.template.format(sweep.canonical(value))
             else:
                 found[name] = "-"
         return found
@@ -541,7 +542,7 @@ class Study:
             print(f"calibrate: trial {trial.number} {target.key}: phi {values['phi']:.4f} "
                   f"(target {target.goals['phi'][0]:.4f}); objective so far {worst:.3f}",
                   flush=True)
-            if trial.should_prune():
+            if step + 1 < len(self.targets) and trial.should_prune():
                 raise self.optuna.TrialPruned()
         return worst
 

@@ -92,10 +92,10 @@ class CalibrateTest(unittest.TestCase):
                 str(trials), "--out", str(out or self.out), "--n", "500", "--hold", "50",
                 "--lmp", str(self.fake), "--startup", "5", *extra]
 
-    def calibrate(self, trials, *extra):
+    def calibrate(self, trials, *extra, out=None):
         output = io.StringIO()
         with contextlib.redirect_stdout(output):
-            code = calibrate.main(self.argv(trials, *extra))
+            code = calibrate.main(self.argv(trials, *extra, out=out))
         self.assertEqual(code, 0, output.getvalue())
         return output.getvalue()
 
@@ -119,6 +119,10 @@ class CalibrateTest(unittest.TestCase):
         rows = self.trials()
         self.assertEqual(len(rows), 40)
         self.assertEqual({r["state"] for r in rows}, {"COMPLETE"})
+        # the values a trial ran with: four significant digits, as in its run folders
+        self.assertTrue(all(f"{r['gc_Fc']:.4g}" == sweep.canonical(r["gc_Fc"]) for r in rows))
+        self.assertTrue(all(f"gc_Fc={sweep.canonical(r['gc_Fc'])}," in " ".join(
+            self.run_folders()) for r in rows))
         # the objective is the worst target's distance in units of its tolerance
         row = rows[7]
         law = [0.45 + 0.05 * __import__("math").log10(row["gc_Fc"] / 0.3) - 0.01 * row["gc_D"]
@@ -188,6 +192,12 @@ class CalibrateTest(unittest.TestCase):
         self.assertGreater(bad["objective"], 3)
         tau_1e4 = [f for f in self.run_folders() if "gc_Fc=0.01," in f and "tau10000" in f]
         self.assertEqual(tau_1e4, [], "the pruned trial ran its longest ramp")
+        # a trial is never pruned after its last target: one target, nothing pruned
+        self.targets = self.write("one.tsv", "model tau phi tol\n4 100 0.45 0.005\n")
+        self.calibrate(2, "--pruner", "threshold 3", "--enqueue", "gc_Fc=0.01,gc_D=0.005,"
+                       "gc_fncrit=net", out=self.path / "one")
+        rows = sweep.read_rows(self.path / "one/trials.tsv")
+        self.assertEqual([r["state"] for r in rows], ["COMPLETE", "COMPLETE"])
 
     def test_the_study_is_rebuilt_from_its_table(self):
         self.calibrate(5)
