@@ -43,7 +43,8 @@ At the end: DIR/best.tsv (the best complete trials, best first), with
 --confirm K the K best run with --confirm-seeds more seeds (confirm.tsv: each
 target's mean +- standard error, the objective from the means),
 importances.tsv (Optuna's fANOVA importances), best.png (each best set's
-phi(tau_ramp) against the targets).
+phi(tau_ramp) against the targets), trials.png (every trial's objective against
+each variable).
 """
 
 import argparse
@@ -669,12 +670,45 @@ class Study:
         figure.savefig(self.args.out / "best.png", dpi=120)
         plt.close(figure)
 
+    def plot_trials(self):
+        """trials.png: the objective of every finished trial against each numeric variable
+        (open circles: pruned, their objective so far)."""
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        states = self.optuna.trial.TrialState
+        numeric = [p for p in self.space if p.choices is None]
+        if not numeric:
+            return
+        figure, axes = plt.subplots(1, len(numeric), figsize=(4 * len(numeric), 3.5),
+                                    squeeze=False)
+        for axis, parameter in zip(axes[0], numeric):
+            for state, style in ((states.COMPLETE, "o"), (states.PRUNED, "o")):
+                points = [(rounded(t.params[parameter.name], parameter.low, parameter.high),
+                           t.value if state == states.COMPLETE
+                           else max(t.intermediate_values.values()))
+                          for t in self.study.trials if t.state == state
+                          and parameter.name in t.params and t.intermediate_values]
+                if points:
+                    axis.plot(*zip(*points), style, color="C0",
+                              fillstyle="full" if state == states.COMPLETE else "none",
+                              label=state.name.lower())
+            axis.set_xscale("log" if parameter.log else "linear")
+            axis.set_yscale("log")
+            axis.set_xlabel(parameter.name)
+            axis.set_ylabel("objective (max |value - target| / tol)")
+            axis.legend(fontsize="x-small")
+        figure.tight_layout()
+        figure.savefig(self.args.out / "trials.png", dpi=110)
+        plt.close(figure)
+
     def report(self):
         best = self.write_best()
         confirmed = self.confirm(best[:self.args.confirm]) if self.args.confirm and best else []
         importances = self.write_importances()
         if best:
             self.plot(best[:max(self.args.confirm, 3)], confirmed)
+        self.plot_trials()
         counts = {}
         for trial in self.study.trials:
             if not trial.user_attrs.get("killed"):

@@ -132,6 +132,7 @@ class CalibrateTest(unittest.TestCase):
         self.assertAlmostEqual(row["objective"], max(abs(p - q) / 0.005 for p, q in zip(
             law, (0.45, 0.44, 0.43))), delta=2e-3)
         self.assertGreater((self.out / "best.png").stat().st_size, 5000)
+        self.assertGreater((self.out / "trials.png").stat().st_size, 5000)
         importances = sweep.read_rows(self.out / "importances.tsv")
         self.assertEqual({r["parameter"] for r in importances},
                          {"gc_Fc", "gc_D", "gc_fncrit:or"})
