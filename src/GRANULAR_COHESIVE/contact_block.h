@@ -62,7 +62,7 @@ namespace GranularCohesive {
     int fixed_i[SIZE], fixed_j[SIZE];    // the grain is in the fix freeze group
     double vr[3][SIZE];                  // v_i - v_j
     double wi[3][SIZE], wj[3][SIZE];
-    double history[7][SIZE];    // contact record, updated in place
+    double history[HISTORY_MAX_SIZE][SIZE];    // contact record, updated in place
     // output of each lane
     double force[3][SIZE];    // on i
     double torque_i[3][SIZE], torque_j[3][SIZE];
@@ -123,7 +123,7 @@ namespace GranularCohesive {
       touching_geometry(del, std::sqrt(b.rsq[l]), b.radi[l], b.radj[l], meff, vr, c);
       normal_force<COHESION>(p, c);
 
-      double record[7];
+      double record[HISTORY_MAX_SIZE];
       for (int k = 0; k < record_size; k++) record[k] = b.history[k][l];
       ContactForces out;
       contact_forces<SLIDING, ROLLING, TWISTING, COHESION == COHESION_GAP_CONTACT>(

@@ -55,16 +55,6 @@ namespace GranularCohesive {
     int twist_marshall;    // 1: Marshall twisting (from the sliding terms and a), 0: sds
 
     bool attracts() const { return cohesion && (fc > 0.0); }
-    bool same_as(const ContactParam &o) const
-    {
-      return (kn == o.kn) && (eta_n0 == o.eta_n0) && (fc == o.fc) && (range == o.range) &&
-          (kt == o.kt) && (x_gt == o.x_gt) && (mu_s == o.mu_s) && (k_roll == o.k_roll) &&
-          (gamma_roll == o.gamma_roll) && (mu_roll == o.mu_roll) && (k_twist == o.k_twist) &&
-          (gamma_twist == o.gamma_twist) && (mu_twist == o.mu_twist) &&
-          (fn0_shift == o.fn0_shift) && (cohesion == o.cohesion) && (tangential == o.tangential) &&
-          (rolling == o.rolling) && (twisting == o.twisting) &&
-          (twist_marshall == o.twist_marshall);
-    }
     bool attracts_across_gap() const { return attracts() && (range > 0.0); }
   };
 
@@ -98,6 +88,9 @@ namespace GranularCohesive {
   {
     return history_layout(sliding, rolling).twisting + (twisting ? 1 : 0);
   }
+  // the record with every term, as a wall keeps it for each grain
+  constexpr HistoryLayout FULL_HISTORY_LAYOUT = history_layout(true, true);
+  constexpr int HISTORY_MAX_SIZE = history_size(true, true, true);
 
   // forces and torques of one contact, and what single() reports of them
   struct ContactForces {

@@ -8,84 +8,79 @@
 #include "fix_friction_rolling.h"
 #include "fix_friction_twisting.h"
 #include "lammps.h"
+#include "modify.h"
 #include "utils.h"
 
 #include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
+using namespace GranularCohesive;
+
+enum { RESTART_TWIST_NONE = 0, RESTART_TWIST_MARSHALL = 1, RESTART_TWIST_SDS = 2 };
+
+// the symbol of a value: the last word of its name ("damping g_r" -> "g_r")
+static std::string symbol(const CoeffValue &value)
+{
+  const char *space = strrchr(value.name, ' ');
+  return space ? space + 1 : value.name;
+}
+
+int GranularCohesive::parse_term(LAMMPS *lmp, const std::string &label, const CoeffTerm &term,
+                                 int narg, char **arg, int iarg, ContactParam &p)
+{
+  Error *error = lmp->error;
+  std::string where = label;
+  if (term.model) {
+    if (iarg >= narg) utils::missing_cmd_args(FLERR, label, error);
+    if (strcmp(arg[iarg], "marshall") == 0) {
+      p.twist_marshall = 1;
+      p.*term.flag = TERM_COEFF;
+      return iarg + 1;
+    }
+    if (strcmp(arg[iarg], term.model) != 0)
+      error->all(FLERR, "{} model {} is unknown: use marshall or {}", label, arg[iarg], term.model);
+    p.twist_marshall = 0;
+    where += std::string(" ") + term.model;
+    iarg++;
+  }
+  if (iarg + term.nvalues > narg) {
+    std::vector<std::string> symbols;
+    for (int k = 0; k < term.nvalues; k++) symbols.push_back(symbol(term.values[k]));
+    error->all(FLERR, "{} needs {} value{}: {}, got {}", where, term.nvalues,
+               (term.nvalues > 1) ? "s" : "", utils::join_words(symbols, " "), narg - iarg);
+  }
+  for (int k = 0; k < term.nvalues; k++) {
+    const CoeffValue &value = term.values[k];
+    const double number = utils::numeric(FLERR, arg[iarg + k], false, lmp);
+    if (!std::isfinite(number) || (number < 0.0))
+      error->all(FLERR, "{} {} must be >= 0, got {}", where, value.name, arg[iarg + k]);
+    p.*value.member = number;
+  }
+  if (term.flag) p.*term.flag = TERM_COEFF;
+  return iarg + term.nvalues;
+}
 
 int GranularCohesive::parse_contact_param(LAMMPS *lmp, const std::string &command, int narg,
                                           char **arg, int iarg, ContactParam &p)
 {
   Error *error = lmp->error;
   p = ContactParam{};
-  bool have_kn = false, have_damp = false;
-
-  // one non-negative value of keyword KEY
-  auto value = [&](int i, const char *key, const char *name) {
-    const double val = utils::numeric(FLERR, arg[i], false, lmp);
-    if (!std::isfinite(val) || (val < 0.0))
-      error->all(FLERR, "{} {} {} must be >= 0, got {}", command, key, name, arg[i]);
-    return val;
-  };
-  auto require = [&](int i, int nvalues, const char *key, bool seen) {
-    if (seen) error->all(FLERR, "{} keyword {} given twice", command, key);
-    if (i + nvalues >= narg) utils::missing_cmd_args(FLERR, command + " " + key, error);
-  };
+  std::array<bool, COEFF_TERMS.size()> seen{};
 
   while (iarg < narg) {
-    if (strcmp(arg[iarg], "kn") == 0) {
-      require(iarg, 1, "kn", have_kn);
-      p.kn = value(iarg + 1, "kn", "stiffness");
-      if (p.kn == 0.0) error->all(FLERR, "{} kn must be > 0", command);
-      have_kn = true;
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "damp") == 0) {
-      require(iarg, 1, "damp", have_damp);
-      p.eta_n0 = value(iarg + 1, "damp", "coefficient");
-      have_damp = true;
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "cohesion") == 0) {
-      require(iarg, 2, "cohesion", p.cohesion);
-      p.fc = value(iarg + 1, "cohesion", "force F_c");
-      p.range = value(iarg + 2, "cohesion", "range D");
-      p.cohesion = 1;
-      iarg += 3;
-    } else if (strcmp(arg[iarg], "tangential") == 0) {
-      require(iarg, 3, "tangential", p.tangential);
-      p.kt = value(iarg + 1, "tangential", "stiffness k_t");
-      p.x_gt = value(iarg + 2, "tangential", "damping ratio x_gt");
-      p.mu_s = value(iarg + 3, "tangential", "friction coefficient mu_s");
-      p.tangential = 1;
-      iarg += 4;
-    } else if (strcmp(arg[iarg], "rolling") == 0) {
-      require(iarg, 3, "rolling", p.rolling);
-      p.k_roll = value(iarg + 1, "rolling", "stiffness k_r");
-      p.gamma_roll = value(iarg + 2, "rolling", "damping g_r");
-      p.mu_roll = value(iarg + 3, "rolling", "friction coefficient mu_r");
-      p.rolling = TERM_COEFF;
-      iarg += 4;
-    } else if (strcmp(arg[iarg], "twisting") == 0) {
-      require(iarg, 1, "twisting", p.twisting);
-      if (strcmp(arg[iarg + 1], "marshall") == 0) {
-        p.twist_marshall = 1;
-        iarg += 2;
-      } else if (strcmp(arg[iarg + 1], "sds") == 0) {
-        require(iarg, 4, "twisting sds", false);
-        p.k_twist = value(iarg + 2, "twisting sds", "stiffness k_tw");
-        p.gamma_twist = value(iarg + 3, "twisting sds", "damping g_tw");
-        p.mu_twist = value(iarg + 4, "twisting sds", "friction coefficient mu_tw");
-        iarg += 5;
-      } else
-        error->all(FLERR, "Unknown {} twisting model {}: use marshall or sds", command,
-                   arg[iarg + 1]);
-      p.twisting = TERM_COEFF;
-    } else
-      break;
+    std::size_t t = 0;
+    while ((t < COEFF_TERMS.size()) && (strcmp(arg[iarg], COEFF_TERMS[t].keyword) != 0)) t++;
+    if (t == COEFF_TERMS.size()) break;
+    const CoeffTerm &term = COEFF_TERMS[t];
+    if (seen[t]) error->all(FLERR, "{} keyword {} given twice", command, term.keyword);
+    seen[t] = true;
+    iarg = parse_term(lmp, command + " " + term.keyword, term, narg, arg, iarg + 1, p);
   }
-  if (!have_kn) error->all(FLERR, "{} requires keyword kn", command);
-  if (!have_damp) error->all(FLERR, "{} requires keyword damp", command);
+  for (std::size_t t = 0; t < COEFF_TERMS.size(); t++)
+    if (!COEFF_TERMS[t].flag && !seen[t])
+      error->all(FLERR, "{} requires keyword {}", command, COEFF_TERMS[t].keyword);
+  if (p.kn == 0.0) error->all(FLERR, "{} kn must be > 0", command);
   if (p.twisting && p.twist_marshall && !p.tangential)
     error->all(FLERR,
                "{} twisting marshall takes its coefficients from the tangential term: give "
@@ -119,20 +114,118 @@ int GranularCohesive::parse_fncrit(LAMMPS *lmp, const std::string &command, int 
   return 1;
 }
 
-void GranularCohesive::apply_friction_fixes(ContactParam &p, const FixFrictionRolling *rolling,
-                                            const FixFrictionTwisting *twisting)
+/* ----------------------------------------------------------------------
+   unset I,J from I,I and J,J: every value by its mixing rule; an optional
+   term given for only one of the two types is absent for the pair; a
+   rolling or twisting term counts as the fixes' if either type has it
+   from them
+------------------------------------------------------------------------- */
+
+ContactParam GranularCohesive::mix_contact_param(const ContactParam &pi, const ContactParam &pj,
+                                                 std::string &error)
 {
-  if (p.rolling != TERM_COEFF) {
-    p.rolling = rolling ? TERM_FIX : TERM_NONE;
-    p.k_roll = rolling ? rolling->k_roll : 0.0;
-    p.gamma_roll = rolling ? rolling->gamma_roll : 0.0;
-    p.mu_roll = rolling ? rolling->mu_roll : 0.0;
+  ContactParam p{};
+  error.clear();
+  for (const CoeffTerm &term : COEFF_TERMS) {
+    if (term.flag) {
+      const int a = pi.*term.flag, b = pj.*term.flag;
+      if (!a || !b) continue;
+      p.*term.flag = (a == TERM_FIX || b == TERM_FIX) ? TERM_FIX : a;
+    }
+    if (term.model) {
+      if (pi.twist_marshall != pj.twist_marshall)
+        error = "cannot mix twisting marshall of one type with twisting sds of the other";
+      p.twist_marshall = pi.twist_marshall;
+    }
+    for (int k = 0; k < term.nvalues; k++) {
+      const CoeffValue &value = term.values[k];
+      const double a = pi.*value.member, b = pj.*value.member;
+      p.*value.member = (value.mixing == Mixing::GEOMETRIC) ? sqrt(a * b) : 0.5 * (a + b);
+    }
   }
-  if (p.twisting != TERM_COEFF) {
-    p.twisting = twisting ? TERM_FIX : TERM_NONE;
-    p.twist_marshall = (twisting && twisting->marshall) ? 1 : 0;
-    p.k_twist = twisting ? twisting->k_twist : 0.0;
-    p.gamma_twist = twisting ? twisting->gamma_twist : 0.0;
-    p.mu_twist = twisting ? twisting->mu_twist : 0.0;
+  return p;
+}
+
+bool GranularCohesive::same_law(const ContactParam &a, const ContactParam &b)
+{
+  for (const CoeffTerm &term : COEFF_TERMS) {
+    if (term.flag && (a.*term.flag != b.*term.flag)) return false;
+    for (int k = 0; k < term.nvalues; k++)
+      if (a.*term.values[k].member != b.*term.values[k].member) return false;
   }
+  return (a.twist_marshall == b.twist_marshall) && (a.fn0_shift == b.fn0_shift);
+}
+
+std::string GranularCohesive::coeff_text(const ContactParam &p)
+{
+  std::vector<std::string> words;
+  for (const CoeffTerm &term : COEFF_TERMS) {
+    if (term.flag && (p.*term.flag != TERM_COEFF)) continue;
+    words.emplace_back(term.keyword);
+    if (term.model && p.twist_marshall) {
+      words.emplace_back("marshall");
+      continue;
+    }
+    if (term.model) words.emplace_back(term.model);
+    for (int k = 0; k < term.nvalues; k++)
+      words.push_back(fmt::format("{:.16g}", p.*term.values[k].member));
+  }
+  return utils::join_words(words, " ");
+}
+
+void GranularCohesive::pack_contact_param(const ContactParam &p, double *values, int *flags)
+{
+  for (const CoeffTerm &term : COEFF_TERMS) {
+    for (int k = 0; k < term.nvalues; k++) *values++ = p.*term.values[k].member;
+    if (!term.flag) continue;
+    const bool given = (p.*term.flag == TERM_COEFF);
+    if (term.model)
+      *flags++ = !given ? RESTART_TWIST_NONE
+                        : (p.twist_marshall ? RESTART_TWIST_MARSHALL : RESTART_TWIST_SDS);
+    else
+      *flags++ = given ? 1 : 0;
+  }
+}
+
+ContactParam GranularCohesive::unpack_contact_param(const double *values, const int *flags)
+{
+  ContactParam p{};
+  for (const CoeffTerm &term : COEFF_TERMS) {
+    bool given = true;
+    if (term.flag) {
+      const int flag = *flags++;
+      given = (flag != 0);
+      if (given) p.*term.flag = TERM_COEFF;
+      if (term.model) p.twist_marshall = (flag == RESTART_TWIST_MARSHALL) ? 1 : 0;
+    }
+    // an absent term keeps zeros (the file may hold the values of none)
+    for (int k = 0; k < term.nvalues; k++, values++)
+      if (given) p.*term.values[k].member = *values;
+  }
+  return p;
+}
+
+FrictionFixes GranularCohesive::find_friction_fixes(Modify *modify)
+{
+  auto rolling = modify->get_fix_by_style("^friction/rolling$");
+  auto twisting = modify->get_fix_by_style("^friction/twisting$");
+  return {rolling.empty() ? nullptr : dynamic_cast<FixFrictionRolling *>(rolling.front()),
+          twisting.empty() ? nullptr : dynamic_cast<FixFrictionTwisting *>(twisting.front())};
+}
+
+// the values of term from source into p, or zeros and no term without a source
+static void take_term(ContactParam &p, const CoeffTerm &term, const ContactParam *source)
+{
+  p.*term.flag = source ? TERM_FIX : TERM_NONE;
+  for (int k = 0; k < term.nvalues; k++)
+    p.*term.values[k].member = source ? source->*term.values[k].member : 0.0;
+  if (term.model) p.twist_marshall = (source && source->twist_marshall) ? 1 : 0;
+}
+
+void GranularCohesive::apply_friction_fixes(ContactParam &p, const FrictionFixes &fixes)
+{
+  if (p.rolling != TERM_COEFF)
+    take_term(p, ROLLING_TERM, fixes.rolling ? &fixes.rolling->term : nullptr);
+  if (p.twisting != TERM_COEFF)
+    take_term(p, TWISTING_TERM, fixes.twisting ? &fixes.twisting->term : nullptr);
 }

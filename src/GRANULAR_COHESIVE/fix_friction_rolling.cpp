@@ -7,8 +7,6 @@
 
 #include "fix_friction_rolling.h"
 
-#include "error.h"
-
 using namespace LAMMPS_NS;
 
 /* ----------------------------------------------------------------------
@@ -16,11 +14,7 @@ using namespace LAMMPS_NS;
 ------------------------------------------------------------------------- */
 
 FixFrictionRolling::FixFrictionRolling(LAMMPS *lmp, int narg, char **arg) :
-    FixFrictionContact(lmp, narg, arg)
+    FixFrictionContact(lmp, narg, arg, true)
 {
-  if (narg != 6)
-    error->all(FLERR, "Fix friction/rolling needs 3 values: k_r g_r mu_r, got {}", narg - 3);
-  k_roll = parse_nonnegative(arg[3], "stiffness k_r");
-  gamma_roll = parse_nonnegative(arg[4], "damping g_r");
-  mu_roll = parse_nonnegative(arg[5], "friction coefficient mu_r");
+  parse_values(narg, arg);
 }

@@ -18,8 +18,6 @@ namespace LAMMPS_NS {
 class FixFrictionRolling : public FixFrictionContact {
  public:
   FixFrictionRolling(class LAMMPS *, int, char **);
-
-  double k_roll, gamma_roll, mu_roll;
 };
 
 }    // namespace LAMMPS_NS

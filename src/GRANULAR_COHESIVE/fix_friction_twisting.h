@@ -21,8 +21,6 @@ class FixFrictionTwisting : public FixFrictionContact {
 
   // marshall: coefficients from the sliding terms and the contact radius;
   // sds: the user's k_tw, g_tw, mu_tw
-  bool marshall;
-  double k_twist, gamma_twist, mu_twist;
 };
 
 }    // namespace LAMMPS_NS

@@ -55,8 +55,6 @@ template <class Barostat> class FixNPHSphereRampT : public Barostat {
   double final_pressure() const;
   void follow_load();
   void set_barostat_masses(bool keep_momentum);
-
-  double current_time() const;
   void set_ramp_target();
   // restart layout marker (the first layout had the ramp time, always > 0, there)
   static constexpr double RESTART_LAYOUT_LOAD = -2.0;

@@ -22,6 +22,7 @@
 #include "error.h"
 #include "force.h"
 #include "input.h"
+#include "simulation_time.h"
 #include "update.h"
 #include "variable.h"
 
@@ -91,7 +92,8 @@ FixNPHSphereRampT<Barostat>::FixNPHSphereRampT(LAMMPS *lmp, RampArgs &&ramp) :
 {
   if (this->igroup != 0) this->error->all(FLERR, "Fix nph/sphere/ramp must use group all");
 
-  ramp_origin = std::isnan(ramp.origin) ? current_time() : ramp.origin;
+  ramp_origin = std::isnan(ramp.origin) ? GranularCohesive::simulation_time(this->update)
+                                        : ramp.origin;
   for (int i = 0; i < 6; i++) {
     ramp_start[i] = this->p_start[i];
     ramp_stop[i] = this->p_stop[i];
@@ -163,23 +165,15 @@ template <class Barostat> void FixNPHSphereRampT<Barostat>::report_target()
 }
 
 /* ----------------------------------------------------------------------
-   simulation time of the current step, whatever timestep changes happened
-------------------------------------------------------------------------- */
-
-template <class Barostat> double FixNPHSphereRampT<Barostat>::current_time() const
-{
-  return this->update->atime +
-      (this->update->ntimestep - this->update->atimestep) * this->update->dt;
-}
-
-/* ----------------------------------------------------------------------
    fix nh interpolates between p_start and p_stop over one run: setting
    both to the ramp value makes its target the ramp value at this step
 ------------------------------------------------------------------------- */
 
 template <class Barostat> void FixNPHSphereRampT<Barostat>::set_ramp_target()
 {
-  const double progress = std::min(1.0, std::max(0.0, (current_time() - ramp_origin) / tau_ramp));
+  const double progress = std::min(
+      1.0,
+      std::max(0.0, (GranularCohesive::simulation_time(this->update) - ramp_origin) / tau_ramp));
   for (int i = 0; i < 6; i++)
     this->p_start[i] = this->p_stop[i] = ramp_start[i] + progress * (ramp_stop[i] - ramp_start[i]);
 }

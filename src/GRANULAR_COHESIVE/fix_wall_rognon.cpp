@@ -24,6 +24,7 @@
 #include "modify.h"
 #include "pair_granular_rognon.h"
 #include "region.h"
+#include "simulation_time.h"
 #include "update.h"
 
 #include <cmath>
@@ -45,7 +46,7 @@ static constexpr double INF = std::numeric_limits<double>::infinity();
 
 FixWallRognon::FixWallRognon(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), axis(0), lo(-INF), hi(INF), region(nullptr), nslots(1),
-    width(HISTORY_SIZE), restart_mismatch(0), fncrit(-1.0), gap_friction(-1), gap_contact(0),
+    width(HISTORY_SIZE), restart_mismatch(0), fncrit(-1.0), gap_friction(-1), gap_friction_flag(0),
     wiggle(0), amplitude(0.0), period(0.0), wiggle_origin(0.0), history(nullptr), force_flag(0)
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
@@ -194,22 +195,17 @@ void FixWallRognon::apply_friction_fixes()
   const auto *pair = PairGranularRognon::in_use(force);
   double shift = fncrit;
   if (shift < 0.0) shift = pair ? pair->fncrit() : GranularCohesive::FNCRIT_NET;
-  gap_contact = (gap_friction < 0) ? (pair && pair->gap_friction()) : gap_friction;
-  if (!own.attracts_across_gap()) gap_contact = 0;
+  gap_friction_flag = (gap_friction < 0) ? (pair && pair->gap_friction()) : gap_friction;
+  if (!own.attracts_across_gap()) gap_friction_flag = 0;
   param = own;
   param.fn0_shift = shift * param.fc;
-  auto rolling = modify->get_fix_by_style("^friction/rolling$");
-  auto twisting = modify->get_fix_by_style("^friction/twisting$");
-  const auto *fix_rolling = rolling.empty() ? nullptr
-                                            : dynamic_cast<FixFrictionRolling *>(rolling.front());
-  const auto *fix_twisting =
-      twisting.empty() ? nullptr : dynamic_cast<FixFrictionTwisting *>(twisting.front());
-  if (fix_twisting && fix_twisting->marshall && !own.twisting && !own.tangential)
+  const auto fixes = GranularCohesive::find_friction_fixes(modify);
+  if (fixes.twisting && fixes.twisting->term.twist_marshall && !own.twisting && !own.tangential)
     error->all(FLERR,
                "Fix wall/rognon {} takes fix friction/twisting marshall, which needs the "
                "tangential term: give the wall tangential coefficients or its own twisting",
                id);
-  GranularCohesive::apply_friction_fixes(param, fix_rolling, fix_twisting);
+  GranularCohesive::apply_friction_fixes(param, fixes);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -222,11 +218,6 @@ void FixWallRognon::setup(int vflag)
 void FixWallRognon::reset_dt()
 {
   dt = update->dt;
-}
-
-double FixWallRognon::current_time() const
-{
-  return update->atime + (update->ntimestep - update->atimestep) * update->dt;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -252,7 +243,7 @@ void FixWallRognon::plane_forces(bool history_update)
   double wlo = lo, whi = hi, vwall[3] = {0.0, 0.0, 0.0};
   if (wiggle) {
     const double omega_w = MY_2PI / period;
-    const double phase = omega_w * (current_time() - wiggle_origin);
+    const double phase = omega_w * (GranularCohesive::simulation_time(update) - wiggle_origin);
     const double shift = amplitude * (1.0 - cos(phase));
     wlo += shift;
     whi += shift;
@@ -369,7 +360,7 @@ void FixWallRognon::wall_contact(int i, const double *n, double dist, double rwa
   const double radi = atom->radius[i];
 
   const bool in_range = param.attracts_across_gap() && (dist < radi + param.range);
-  if ((dist >= radi) && !(gap_contact && in_range)) {
+  if ((dist >= radi) && !(gap_friction_flag && in_range)) {
     for (int k = 0; k < HISTORY_SIZE; k++) record[k] = 0.0;
     if (in_range) {
       const double fn = rognon_gap_force(param.fc, param.range, radi - dist);
@@ -395,15 +386,14 @@ void FixWallRognon::wall_contact(int i, const double *n, double dist, double rwa
                atom->tag[i], radi, -rwall, region_id);
   c.meff = atom->rmass[i];
   ContactForces out;
-  const HistoryLayout layout{3, 6};
-  if (gap_contact) {
+  if (gap_friction_flag) {
     normal_force<COHESION_GAP_CONTACT>(param, c);
-    contact_forces<1, 1, 1, 1>(param, c, radi, 0.0, atom->omega[i], wwall, record, layout, dt,
-                               history_update, out);
+    contact_forces<1, 1, 1, 1>(param, c, radi, 0.0, atom->omega[i], wwall, record,
+                               FULL_HISTORY_LAYOUT, dt, history_update, out);
   } else {
     normal_force<COHESION_GAP_FORCE>(param, c);
-    contact_forces<1, 1, 1>(param, c, radi, 0.0, atom->omega[i], wwall, record, layout, dt,
-                            history_update, out);
+    contact_forces<1, 1, 1>(param, c, radi, 0.0, atom->omega[i], wwall, record, FULL_HISTORY_LAYOUT,
+                            dt, history_update, out);
   }
   for (int d = 0; d < 3; d++) {
     f[i][d] += out.force[d];
@@ -453,7 +443,7 @@ int FixWallRognon::set_wiggle(int narg, char **arg)
   amplitude = a;
   period = p;
   wiggle = (a != 0.0) ? 1 : 0;
-  wiggle_origin = current_time();
+  wiggle_origin = GranularCohesive::simulation_time(update);
   return 3;
 }
 

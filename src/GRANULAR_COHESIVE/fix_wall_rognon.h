@@ -47,7 +47,7 @@ class FixWallRognon : public Fix {
  protected:
   // every wall contact keeps one record: sliding (3), rolling (3), twisting (1);
   // against a region each record follows the region's wall id + 1 (0: free)
-  static constexpr int HISTORY_SIZE = 7;
+  static constexpr int HISTORY_SIZE = GranularCohesive::HISTORY_MAX_SIZE;
   static constexpr int SLOT_SIZE = HISTORY_SIZE + 1;
 
   GranularCohesive::ContactParam param;    // with the friction fixes' terms after init()
@@ -64,8 +64,8 @@ class FixWallRognon : public Fix {
   // those of pair granular/rognon (without it: net, no)
   double fncrit;
   int gap_friction;
-  int gap_contact;    // the walls' pairs within the cohesion range are contacts
-  int wiggle;         // 1: planes oscillate along their normal
+  int gap_friction_flag;    // the walls' pairs within the cohesion range are contacts
+  int wiggle;               // 1: planes oscillate along their normal
   double amplitude, period, wiggle_origin;
   int parse_planes(int, char **, int);
   int parse_region(int, char **, int);
@@ -75,7 +75,6 @@ class FixWallRognon : public Fix {
   double wall_force[3], wall_force_all[3];
   int force_flag;
 
-  double current_time() const;
   void apply_friction_fixes();
   void plane_forces(bool);
   void region_forces(bool);

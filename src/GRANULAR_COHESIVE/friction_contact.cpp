@@ -9,14 +9,12 @@
 #include "modify.h"
 #include "pair_granular_rognon.h"
 
-#include <cmath>
-
 using namespace LAMMPS_NS;
 
 /* ---------------------------------------------------------------------- */
 
-FixFrictionContact::FixFrictionContact(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), ncontact_local(0.0), nlimit_local(0.0)
+FixFrictionContact::FixFrictionContact(LAMMPS *lmp, int narg, char **arg, bool rolling_term) :
+    Fix(lmp, narg, arg), term{}, rolling(rolling_term)
 {
   // the term acts on contacts, which belong to no single grain
   if (igroup != 0) error->all(FLERR, "Fix {} must use group all", style);
@@ -44,7 +42,9 @@ void FixFrictionContact::init()
 
 double FixFrictionContact::compute_vector(int n)
 {
-  double local[2] = {ncontact_local, nlimit_local}, total[2];
+  double local[2] = {0.0, 0.0}, total[2];
+  if (const auto *pair = PairGranularRognon::in_use(force))
+    pair->friction_tally(rolling, local[0], local[1]);
   MPI_Allreduce(local, total, 2, MPI_DOUBLE, MPI_SUM, world);
   if (n == 0) return total[0];
   if (n == 1) return total[1];
@@ -53,10 +53,14 @@ double FixFrictionContact::compute_vector(int n)
 
 /* ---------------------------------------------------------------------- */
 
-double FixFrictionContact::parse_nonnegative(const char *arg, const char *name)
+void FixFrictionContact::parse_values(int narg, char **arg)
 {
-  const double value = utils::numeric(FLERR, arg, false, lmp);
-  if (!std::isfinite(value) || (value < 0.0))
-    error->all(FLERR, "Fix {} {} must be >= 0, got {}", style, name, arg);
-  return value;
+  using GranularCohesive::parse_term;
+  const auto &kind = rolling ? GranularCohesive::ROLLING_TERM : GranularCohesive::TWISTING_TERM;
+  const std::string label = fmt::format("Fix {}", style);
+  const int next = parse_term(lmp, label, kind, narg, arg, 3, term);
+  if (next == narg) return;
+  if (term.twist_marshall) error->all(FLERR, "{} marshall takes no values", label);
+  error->all(FLERR, "{} takes {} values, got {}: {}", label, kind.nvalues,
+             narg - next + kind.nvalues, arg[next]);
 }

@@ -2,8 +2,9 @@
    GRANULAR_COHESIVE package for LAMMPS
 
    pair_style granular/rognon: Hertzian contacts with Rognon-type finite-range
-   cohesion, viscoelastic (Brilliantov) damping and linear-history sliding
-   friction.  The physics is in contact_law.h; this file owns the LAMMPS
+   cohesion, viscoelastic (Brilliantov) damping, sliding, rolling and
+   twisting friction.  The physics is in contact_law.h, the contact loop and
+   single() in pair_granular_rognon_loop.cpp; this file owns the LAMMPS
    side: coefficients, neighbor lists, contact history and restarts.
 ------------------------------------------------------------------------- */
 
@@ -76,8 +77,6 @@ static constexpr int DEFAULT_CONTACT_BLOCKS = 0;
 #else
 static constexpr int DEFAULT_CONTACT_BLOCKS = 1;
 #endif
-// interacting pairs queued for a block at most (a block flushes when full)
-static constexpr int BLOCK_QUEUE = 4 * ContactBlock::SIZE;
 
 /* ---------------------------------------------------------------------- */
 
@@ -99,11 +98,11 @@ PairGranularRognon::PairGranularRognon(LAMMPS *lmp) :
   neighprev = 0;
 
   fncrit_shift = FNCRIT_NET;
-  gap_contact = 0;
-  contact_blocks = DEFAULT_CONTACT_BLOCKS;
+  gap_friction_flag = 0;
+  simd_blocks = DEFAULT_CONTACT_BLOCKS;
   dt = update->dt;
   freeze_group_bit = 0;
-  any_cohesion = any_range = any_tangential = 0;
+  any_cohesion = any_gap_cohesion = any_tangential = 0;
   history_terms = 0;
   restart_history_terms = -1;
   restart_layout = {0, 0};
@@ -111,6 +110,7 @@ PairGranularRognon::PairGranularRognon(LAMMPS *lmp) :
   size_history = 0;
   layout = HistoryLayout{0, 0};
   any_rolling = any_twisting = 0;
+  friction_tallies = {0.0, 0.0, 0.0, 0.0};
   beyond_contact = 0;
   nondefault_history_transfer = 0;
 
@@ -167,9 +167,9 @@ void PairGranularRognon::allocate()
 void PairGranularRognon::settings(int narg, char **arg)
 {
   fncrit_shift = FNCRIT_NET;
-  gap_contact = 0;
+  gap_friction_flag = 0;
   radius_growth = 1.0;
-  contact_blocks = DEFAULT_CONTACT_BLOCKS;
+  simd_blocks = DEFAULT_CONTACT_BLOCKS;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "fncrit") == 0) {
@@ -178,7 +178,7 @@ void PairGranularRognon::settings(int narg, char **arg)
     } else if (strcmp(arg[iarg], "gap_friction") == 0) {
       if (iarg + 2 > narg)
         utils::missing_cmd_args(FLERR, "pair_style granular/rognon gap_friction", error);
-      gap_contact = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      gap_friction_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else if (strcmp(arg[iarg], "grow") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style granular/rognon grow", error);
@@ -189,13 +189,13 @@ void PairGranularRognon::settings(int narg, char **arg)
       iarg += 2;
     } else if (strcmp(arg[iarg], "simd") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style granular/rognon simd", error);
-      contact_blocks = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      simd_blocks = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else
       error->all(FLERR, "Unknown pair_style granular/rognon keyword {}", arg[iarg]);
   }
   if (comm->me == 0) {
-    if (contact_blocks)
+    if (simd_blocks)
       utils::logmesg(
           lmp, "Pair granular/rognon: touching pairs with friction in SIMD blocks of {} ({})\n",
           ContactBlock::SIZE, contact_block_isa());
@@ -234,53 +234,18 @@ void PairGranularRognon::coeff(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
-   unset I,J from I,I and J,J: geometric mean of stiffnesses, damping,
-   cohesive force and friction, arithmetic mean of the range; a term given
-   for only one of the two types is absent for the pair.  Rolling and
-   twisting mix from I,I and J,J as the run uses them (their own or the
-   fixes' values); the result counts as the fixes' if either one does.
+   unset I,J from I,I and J,J by the mixing rules of contact_param.h;
+   rolling and twisting mix from I,I and J,J as the run uses them (their
+   own or the fixes' values)
 ------------------------------------------------------------------------- */
 
 void PairGranularRognon::mix_param(int i, int j)
 {
-  const Param &pi = param[i][i];
-  const Param &pj = param[j][j];
-  Param &p = param[i][j];
-  p = Param{};
-  p.kn = sqrt(pi.kn * pj.kn);
-  p.eta_n0 = sqrt(pi.eta_n0 * pj.eta_n0);
-  if (pi.cohesion && pj.cohesion) {
-    p.cohesion = 1;
-    p.fc = sqrt(pi.fc * pj.fc);
-    p.range = 0.5 * (pi.range + pj.range);
-  }
-  if (pi.tangential && pj.tangential) {
-    p.tangential = 1;
-    p.kt = sqrt(pi.kt * pj.kt);
-    p.x_gt = sqrt(pi.x_gt * pj.x_gt);
-    p.mu_s = sqrt(pi.mu_s * pj.mu_s);
-  }
-  auto mixed_source = [](int a, int b) {
-    return (a == TERM_FIX || b == TERM_FIX) ? TERM_FIX : a;
-  };
-  if (pi.rolling && pj.rolling) {
-    p.rolling = mixed_source(pi.rolling, pj.rolling);
-    p.k_roll = sqrt(pi.k_roll * pj.k_roll);
-    p.gamma_roll = sqrt(pi.gamma_roll * pj.gamma_roll);
-    p.mu_roll = sqrt(pi.mu_roll * pj.mu_roll);
-  }
-  if (pi.twisting && pj.twisting) {
-    if (pi.twist_marshall != pj.twist_marshall)
-      error->all(FLERR,
-                 "Pair granular/rognon cannot mix twisting marshall of one type with twisting "
-                 "sds of the other for types {} {}: give pair_coeff {} {} explicitly",
-                 i, j, i, j);
-    p.twisting = mixed_source(pi.twisting, pj.twisting);
-    p.twist_marshall = pi.twist_marshall;
-    p.k_twist = sqrt(pi.k_twist * pj.k_twist);
-    p.gamma_twist = sqrt(pi.gamma_twist * pj.gamma_twist);
-    p.mu_twist = sqrt(pi.mu_twist * pj.mu_twist);
-  }
+  std::string clash;
+  param[i][j] = mix_contact_param(param[i][i], param[j][j], clash);
+  if (!clash.empty())
+    error->all(FLERR, "Pair granular/rognon {} for types {} {}: give pair_coeff {} {} explicitly",
+               clash, i, j, i, j);
 }
 
 /* ----------------------------------------------------------------------
@@ -290,14 +255,14 @@ void PairGranularRognon::mix_param(int i, int j)
 
 void PairGranularRognon::update_pair_flags()
 {
-  any_cohesion = any_range = any_tangential = any_rolling = any_twisting = 0;
+  any_cohesion = any_gap_cohesion = any_tangential = any_rolling = any_twisting = 0;
   const int n = atom->ntypes;
   for (int i = 1; i <= n; i++) {
     for (int j = i; j <= n; j++) {
       if (!setflag[i][j]) continue;
       Param &p = param[i][j];
       if (p.attracts()) any_cohesion = 1;
-      if (p.attracts_across_gap()) any_range = 1;
+      if (p.attracts_across_gap()) any_gap_cohesion = 1;
       if (p.tangential) any_tangential = 1;
       if (p.rolling == TERM_COEFF) any_rolling = 1;
       if (p.twisting == TERM_COEFF) any_twisting = 1;
@@ -313,11 +278,10 @@ void PairGranularRognon::update_pair_flags()
 
 void PairGranularRognon::apply_friction_fixes()
 {
-  auto rolling = modify->get_fix_by_style("^friction/rolling$");
-  auto twisting = modify->get_fix_by_style("^friction/twisting$");
-  fix_rolling = rolling.empty() ? nullptr : dynamic_cast<FixFrictionRolling *>(rolling.front());
-  fix_twisting = twisting.empty() ? nullptr : dynamic_cast<FixFrictionTwisting *>(twisting.front());
-  if (fix_twisting && fix_twisting->marshall && !any_tangential)
+  const FrictionFixes fixes = find_friction_fixes(modify);
+  fix_rolling = fixes.rolling;
+  fix_twisting = fixes.twisting;
+  if (fix_twisting && fix_twisting->term.twist_marshall && !any_tangential)
     error->all(FLERR,
                "Fix friction/twisting marshall takes its coefficients from the tangential terms "
                "of pair granular/rognon: give tangential coefficients or use twisting sds");
@@ -326,7 +290,7 @@ void PairGranularRognon::apply_friction_fixes()
   for (int i = 1; i <= n; i++) {
     for (int j = i; j <= n; j++) {
       if (!setflag[i][j]) continue;
-      GranularCohesive::apply_friction_fixes(param[i][j], fix_rolling, fix_twisting);
+      GranularCohesive::apply_friction_fixes(param[i][j], fixes);
     }
   }
   if (fix_rolling) any_rolling = 1;
@@ -355,7 +319,7 @@ void PairGranularRognon::init_style()
   }
 
   update_pair_flags();
-  if (gap_contact && !any_range)
+  if (gap_friction_flag && !any_gap_cohesion)
     error->all(FLERR,
                "Pair_style granular/rognon gap_friction yes needs cohesion across a gap: no "
                "pair_coeff has cohesion FC D with FC > 0 and D > 0");
@@ -368,10 +332,10 @@ void PairGranularRognon::init_style()
   // and the history fix must keep the record of every listed pair
 
   int request = NeighConst::REQ_DEFAULT;
-  if (!any_range) request |= NeighConst::REQ_SIZE;
+  if (!any_gap_cohesion) request |= NeighConst::REQ_SIZE;
   if (use_history) request |= NeighConst::REQ_HISTORY;
   neighbor->add_request(this, request);
-  beyond_contact = any_range;
+  beyond_contact = any_gap_cohesion;
 
   // fix freeze: a frozen grain acts as infinitely heavy
 
@@ -504,7 +468,7 @@ int PairGranularRognon::first_with_law(int i, int j) const
   const int n = atom->ntypes + 1;
   for (int a = 1; a <= i; a++)
     for (int b = a; b < ((a == i) ? j : n); b++)
-      if (param[a][b].same_as(param[i][j])) return a * n + b;
+      if (same_law(param[a][b], param[i][j])) return a * n + b;
   return i * n + j;
 }
 
@@ -589,21 +553,6 @@ void PairGranularRognon::check_timestep()
 
 /* ---------------------------------------------------------------------- */
 
-void PairGranularRognon::compute(int eflag, int vflag)
-{
-  ev_init(eflag, vflag);
-  check_radii();
-
-  LoopScope scope = whole_list_scope();
-  (this->*contact_loop())(scope);
-  if (eflag_global) eng_vdwl += scope.energy;
-  if (vflag_global)
-    for (int k = 0; k < 6; k++) virial[k] += scope.virial[k];
-  report_friction_tallies(scope);
-}
-
-/* ---------------------------------------------------------------------- */
-
 PairGranularRognon *PairGranularRognon::in_use(Force *force)
 {
   for (const char *style : {"granular/rognon", "granular/rognon/omp"})
@@ -619,7 +568,7 @@ PairGranularRognon *PairGranularRognon::in_use(Force *force)
 
 void PairGranularRognon::check_radii()
 {
-  if (!any_range || ((neighbor->ago != 0) && !check_radius_every_step)) return;
+  if (!any_gap_cohesion || ((neighbor->ago != 0) && !check_radius_every_step)) return;
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; i++) {
     const int itype = atom->type[i];
@@ -631,428 +580,6 @@ void PairGranularRognon::check_radii()
                  atom->radius[i], atom->tag[i], maxrad[itype], itype, radius_growth,
                  radius_growth * atom->radius[i] / maxrad[itype]);
   }
-}
-
-/* ---------------------------------------------------------------------- */
-
-PairGranularRognon::ContactLoop PairGranularRognon::contact_loop() const
-{
-  static constexpr auto loops = make_contact_loops(std::make_index_sequence<48>());
-  int cohesion = any_cohesion ? COHESION_GAP_FORCE : COHESION_NONE;
-  if (any_cohesion && gap_contact) cohesion = COHESION_GAP_CONTACT;
-  const int index = (cohesion << 4) | (any_tangential << 3) | (any_rolling << 2) |
-      (any_twisting << 1) | (evflag ? 1 : 0);
-  return loops[index];
-}
-
-PairGranularRognon::LoopScope PairGranularRognon::whole_list_scope()
-{
-  LoopScope scope{};
-  scope.ifrom = 0;
-  scope.ito = list->inum;
-  scope.f = atom->f ? atom->f[0] : nullptr;
-  scope.torque = atom->torque ? atom->torque[0] : nullptr;
-  scope.scratch = &scratch;
-  return scope;
-}
-
-void PairGranularRognon::report_friction_tallies(const LoopScope &scope)
-{
-  if (fix_rolling) fix_rolling->set_tally(scope.nroll, scope.nroll_limit);
-  if (fix_twisting) fix_twisting->set_tally(scope.ntwist, scope.ntwist_limit);
-}
-
-void PairGranularRognon::tally_pair(int i, int j, int nlocal, int newton_pair, double evdwl,
-                                    double fx, double fy, double fz, const double *del, ThrData *)
-{
-  ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, del[0], del[1], del[2]);
-}
-
-/* ----------------------------------------------------------------------
-   scratch space of one contact loop
-------------------------------------------------------------------------- */
-
-PairGranularRognon::LoopScratch::LoopScratch() :
-    block(std::make_unique<ContactBlock>()), queue(BLOCK_QUEUE)
-{
-}
-
-PairGranularRognon::LoopScratch::LoopScratch(LoopScratch &&) noexcept = default;
-PairGranularRognon::LoopScratch &
-PairGranularRognon::LoopScratch::operator=(LoopScratch &&) noexcept = default;
-PairGranularRognon::LoopScratch::~LoopScratch() = default;
-
-void PairGranularRognon::LoopScratch::reserve(int neighbors)
-{
-  if (static_cast<int>(interacting.size()) < neighbors) interacting.resize(neighbors);
-}
-
-double PairGranularRognon::LoopScratch::memory_usage() const
-{
-  return (double) interacting.capacity() * sizeof(int) +
-      (double) interacting_geometry.capacity() * sizeof(double) + sizeof(ContactBlock) +
-      (double) queue.capacity() * sizeof(BlockEntry);
-}
-
-/* ----------------------------------------------------------------------
-   force on I, its reaction on J unless J is a ghost whose owner adds it
-------------------------------------------------------------------------- */
-
-static GC_INLINE void add_pair_force(double *f, int i, int j, double fx, double fy, double fz,
-                                     bool to_j)
-{
-  f[3 * i] += fx;
-  f[3 * i + 1] += fy;
-  f[3 * i + 2] += fz;
-  if (to_j) {
-    f[3 * j] -= fx;
-    f[3 * j + 1] -= fy;
-    f[3 * j + 2] -= fz;
-  }
-}
-
-/* ----------------------------------------------------------------------
-   a touching pair (delta > 0) of atoms I and J: normal, overlap, contact
-   radius, reduced mass, relative velocity and the normal force F_ne + F_damp
-------------------------------------------------------------------------- */
-
-template <int COHESION>
-GC_INLINE void PairGranularRognon::touching_contact(int i, int j, const Param &p, const double *del,
-                                                    double rsq, double radi, double radj,
-                                                    double meff, const double *vi, const double *vj,
-                                                    Contact &c) const
-{
-  const double r = sqrt(rsq);
-  if (r == 0.0) coincident_centres(i, j);
-  const double vr[3] = {vi[0] - vj[0], vi[1] - vj[1], vi[2] - vj[2]};
-  touching_geometry(del, r, radi, radj, meff, vr, c);
-  normal_force<COHESION>(p, c);
-}
-
-void PairGranularRognon::coincident_centres(int i, int j) const
-{
-  error->one(FLERR, "Pair granular/rognon: atoms {} and {} have coincident centres", atom->tag[i],
-             atom->tag[j]);
-}
-
-/* ----------------------------------------------------------------------
-   the contact loop, specialised on the terms present.
-
-   Two passes over the neighbors of each atom: the first, without branches,
-   lists those that touch it or are within cohesion range and clears the
-   springs of contacts that have opened; the second evaluates the listed
-   pairs.  In a packing touching and non-touching neighbors alternate at
-   random, so a single pass mispredicts the touching test about once per
-   neighbor.  With contact blocks (the default build, with friction) the
-   second pass gathers touching pairs into a ContactBlock, evaluated in SIMD
-   when it is full or the loop ends; forces, torques and springs are then applied in
-   neighbor-list order, so every sum is formed in the same order as one
-   contact at a time.  Everything the loop reads of the pair style and of
-   atom I is copied to locals first: members and atom->... would be
-   reloaded after every store, since the compiler must assume they alias
-   the force arrays.
-------------------------------------------------------------------------- */
-
-template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG>
-void PairGranularRognon::eval(LoopScope &scope)
-{
-  constexpr bool HISTORY = SLIDING || ROLLING || TWISTING;
-  constexpr int RECORD = history_size(SLIDING, ROLLING, TWISTING);
-
-  // per-atom vectors as flat arrays: one load less per access than x[j][d]
-  auto flat = [](double **array) {
-    return array ? array[0] : nullptr;
-  };
-  const double *_noalias const x = flat(atom->x);
-  const double *_noalias const v = flat(atom->v);
-  const double *_noalias const omega = flat(atom->omega);
-  double *_noalias const f = scope.f;
-  double *_noalias const torque = scope.torque;
-  const double *_noalias const radius = atom->radius;
-  const double *_noalias const rmass = atom->rmass;
-  const int *_noalias const type = atom->type;
-  const int *_noalias const mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
-  const int freeze_bit = freeze_group_bit;
-  const double *special_lj = force->special_lj;
-  const bool history_update = (update->setupflag == 0);
-  const HistoryLayout springs = layout;
-  const double timestep = dt;
-  LoopScratch &work = *scope.scratch;
-  int *_noalias const listed = work.interacting.data();
-  double *_noalias geometry = work.interacting_geometry.data();
-  const Param *const laws = param[0];
-  const int *const shared_laws = shared_law.data();
-  // without friction a contact is too cheap for the gather and scatter of a block
-  const bool blocks = HISTORY && contact_blocks;
-
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  int **firsttouch = HISTORY ? fix_history->firstflag : nullptr;
-  double **firsthistory = HISTORY ? fix_history->firstvalue : nullptr;
-
-  double nroll = 0.0, nroll_limit = 0.0, ntwist = 0.0, ntwist_limit = 0.0;
-  ThrData *const thr = scope.thr;
-
-  double evdwl = 0.0;
-
-  // the global energy and virial are summed here as ev_tally_xyz() sums them
-  // (the same operations in the same order), without a call per pair that
-  // makes the loop spill its registers (a barostat asks for the virial at
-  // every step); only per-atom tallies call tally_pair().  The plain style
-  // lets ev_tally_xyz() sum the globals of such steps too, /omp sums them here
-  // for every step, so that threads add them in a fixed order
-  const bool per_atom = EVFLAG && (eflag_atom || vflag_atom || cvflag_atom);
-  const bool sum_globals = EVFLAG && (!per_atom || thr);
-  double energy_sum = 0.0;
-  double virial_sum[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  auto tally = [&](int i, int j, double fx, double fy, double fz, const double *del) {
-    if (per_atom) tally_pair(i, j, nlocal, newton_pair, evdwl, fx, fy, fz, del, thr);
-    if (!sum_globals) return;
-    if (eflag_global) {
-      if (newton_pair) {
-        energy_sum += evdwl;
-      } else {
-        const double half = 0.5 * evdwl;
-        if (i < nlocal) energy_sum += half;
-        if (j < nlocal) energy_sum += half;
-      }
-    }
-    if (!vflag_global) return;
-    const double w[6] = {del[0] * fx, del[1] * fy, del[2] * fz,
-                         del[0] * fy, del[0] * fz, del[1] * fz};
-    if (newton_pair) {
-      for (int k = 0; k < 6; k++) virial_sum[k] += w[k];
-      return;
-    }
-    if (i < nlocal)
-      for (int k = 0; k < 6; k++) virial_sum[k] += 0.5 * w[k];
-    if (j < nlocal)
-      for (int k = 0; k < 6; k++) virial_sum[k] += 0.5 * w[k];
-  };
-
-  // cohesion across the gap of I and J
-  auto add_gap_pair = [&](int i, int j, const Param &p, const double *del, double rsq) {
-    const bool to_j = newton_pair || (j < nlocal);
-    const double r = sqrt(rsq);
-    const double delta = radius[i] + radius[j] - r;
-    const double fscale = rognon_gap_force(p.fc, p.range, delta) / r;
-    const double fx = del[0] * fscale, fy = del[1] * fscale, fz = del[2] * fscale;
-    add_pair_force(f, i, j, fx, fy, fz, to_j);
-    if (EVFLAG) {
-      if (eflag_either) evdwl = rognon_gap_energy(p.fc, p.range, delta);
-      tally(i, j, fx, fy, fz, del);
-    }
-  };
-
-  // forces and torques of a contact with contact radius a and overlap delta
-  auto add_touching_pair = [&](int i, int j, const Param &p, const double *del,
-                               const ContactForces &out, double a, double delta) {
-    const bool to_j = newton_pair || (j < nlocal);
-    const double fx = out.force[0], fy = out.force[1], fz = out.force[2];
-    if (HISTORY) {
-      for (int d = 0; d < 3; d++) torque[3 * i + d] += out.torque_i[d];
-      if (to_j)
-        for (int d = 0; d < 3; d++) torque[3 * j + d] += out.torque_j[d];
-      // a contact with a ghost is seen by both owners: each counts half
-      const double weight = to_j ? 1.0 : 0.5;
-      if (ROLLING && p.rolling) {
-        nroll += weight;
-        if (out.rolling_limit) nroll_limit += weight;
-      }
-      if (TWISTING && p.twisting) {
-        ntwist += weight;
-        if (out.twisting_limit) ntwist_limit += weight;
-      }
-    }
-
-    add_pair_force(f, i, j, fx, fy, fz, to_j);
-
-    if (EVFLAG) {
-      if (eflag_either) {
-        if (!COHESION)
-          evdwl = 0.4 * p.kn * a * delta * delta;
-        else if ((COHESION == COHESION_GAP_CONTACT) && (delta < 0.0))
-          evdwl = rognon_gap_energy(p.fc, p.range, delta);
-        else
-          evdwl = rognon_contact_energy(p.kn, a, delta, p.fc, p.range);
-      }
-      tally(i, j, fx, fy, fz, del);
-    }
-  };
-
-  // the queued pairs: the block's touching ones in SIMD, then every pair in list order
-  ContactBlock &block = *work.block;
-  BlockEntry *const queue = work.queue.data();
-  const int queue_capacity = static_cast<int>(work.queue.size());
-  int nlanes = 0, nqueued = 0;
-  bool mixed_laws = false;
-  auto flush_block = [&]() {
-    if constexpr (HISTORY) {
-      if (nlanes > 0) {
-        const Param &law = laws[block.law[0]];
-        if (!mixed_laws && history_update && fits_one_law<SLIDING, ROLLING, TWISTING>(law))
-          evaluate_block<COHESION, SLIDING, ROLLING, TWISTING, true>(block, nlanes, &law, timestep,
-                                                                     true);
-        else
-          evaluate_block<COHESION, SLIDING, ROLLING, TWISTING, false>(block, nlanes, laws, timestep,
-                                                                      history_update);
-      }
-    }
-    for (int q = 0; q < nqueued; q++) {
-      const BlockEntry &entry = queue[q];
-      const int l = entry.lane;
-      if (l < 0) {
-        add_gap_pair(entry.i, entry.j, laws[entry.law], entry.del, entry.rsq);
-        continue;
-      }
-      for (int k = 0; k < RECORD; k++) entry.history[k] = block.history[k][l];
-      ContactForces out;
-      double del[3];
-      for (int d = 0; d < 3; d++) {
-        del[d] = block.del[d][l];
-        out.force[d] = block.force[d][l];
-        out.torque_i[d] = block.torque_i[d][l];
-        out.torque_j[d] = block.torque_j[d][l];
-      }
-      out.rolling_limit = block.rolling_limit[l];
-      out.twisting_limit = block.twisting_limit[l];
-      add_touching_pair(entry.i, entry.j, laws[block.law[l]], del, out, block.a[l], block.delta[l]);
-    }
-    nlanes = nqueued = 0;
-    mixed_laws = false;
-  };
-
-  for (int ii = scope.ifrom; ii < scope.ito; ii++) {
-    const int i = ilist[ii];
-    const double xi[3] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
-    const double vi[3] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
-    const double *wi = &omega[3 * i];
-    const double radi = radius[i], mi = rmass[i];
-    const int maski = mask[i];
-    const Param *parami = param[type[i]];
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    int *touch = HISTORY ? firsttouch[i] : nullptr;
-    double *allhistory = HISTORY ? firsthistory[i] : nullptr;
-    if (4 * jnum > static_cast<int>(work.interacting_geometry.size())) {
-      work.interacting_geometry.resize(4 * jnum);
-      geometry = work.interacting_geometry.data();
-    }
-
-    // pass 1: which neighbors interact, and where they are
-    int nlisted = 0;
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      double *_noalias const g = &geometry[4 * nlisted];
-      g[0] = xi[0] - x[3 * j];
-      g[1] = xi[1] - x[3 * j + 1];
-      g[2] = xi[2] - x[3 * j + 2];
-      const double rsq = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
-      g[3] = rsq;
-      const double radsum = radi + radius[j];
-      const bool touching = rsq < radsum * radsum;
-      bool interacts = touching;
-      if (COHESION) {
-        const double reach = radsum + parami[type[j]].range;
-        interacts = rsq < reach * reach;
-      }
-      listed[nlisted] = jj;
-      nlisted += interacts ? 1 : 0;
-      // friction springs are gone when a contact opens (rare: worth a branch)
-      const bool in_contact = (COHESION == COHESION_GAP_CONTACT) ? interacts : touching;
-      if (HISTORY && (touch[jj] & !in_contact)) {
-        touch[jj] = 0;
-        double *history = &allhistory[RECORD * jj];
-        for (int k = 0; k < RECORD; k++) history[k] = 0.0;
-      }
-    }
-
-    // pass 2: forces of the interacting pairs; the choice of path is made
-    // per atom, so that each loop keeps its own values in registers
-    auto pass2 = [&](auto to_blocks) {
-      for (int kk = 0; kk < nlisted; kk++) {
-        const int jj = listed[kk];
-        int j = jlist[jj];
-        // special bits are rare in granular systems: test them before the table
-        if (sbmask(j) && (special_lj[sbmask(j)] == 0.0)) continue;
-        j &= NEIGHMASK;
-
-        const double *g = &geometry[4 * kk];
-        const double del[3] = {g[0], g[1], g[2]};
-        const double rsq = g[3];
-        const double radj = radius[j];
-        const double radsum = radi + radj;
-        const Param &p = parami[type[j]];
-        // across the gap: the cohesive force alone, or a contact (gap_friction)
-        const bool gap = (COHESION == COHESION_GAP_FORCE) && (rsq >= radsum * radsum);
-        double *history = HISTORY ? &allhistory[RECORD * jj] : nullptr;
-        if (HISTORY && !gap) touch[jj] = 1;
-
-        if constexpr (!decltype(to_blocks)::value) {
-          if (gap) {
-            add_gap_pair(i, j, p, del, rsq);
-            continue;
-          }
-          Contact c;
-          touching_contact<COHESION>(
-              i, j, p, del, rsq, radi, radj,
-              reduced_mass(mi, rmass[j], maski & freeze_bit, mask[j] & freeze_bit), vi, &v[3 * j],
-              c);
-          ContactForces out;
-          contact_forces<SLIDING, ROLLING, TWISTING, COHESION == COHESION_GAP_CONTACT>(
-              p, c, radi, radj, wi, &omega[3 * j], history, springs, timestep, history_update, out);
-          add_touching_pair(i, j, p, del, out, c.a, c.delta);
-          continue;
-        }
-
-        BlockEntry &entry = queue[nqueued++];
-        entry.i = i;
-        entry.j = j;
-        if (gap) {
-          entry.lane = -1;
-          entry.law = static_cast<int>(&p - laws);
-          for (int d = 0; d < 3; d++) entry.del[d] = del[d];
-          entry.rsq = rsq;
-        } else {
-          if (rsq == 0.0) coincident_centres(i, j);
-          const int l = nlanes++;
-          entry.lane = l;
-          entry.history = history;
-          block.law[l] = shared_laws[&p - laws];
-          mixed_laws |= (block.law[l] != block.law[0]);
-          block.rsq[l] = rsq;
-          block.radi[l] = radi;
-          block.radj[l] = radj;
-          block.mi[l] = mi;
-          block.mj[l] = rmass[j];
-          block.fixed_i[l] = maski & freeze_bit;
-          block.fixed_j[l] = mask[j] & freeze_bit;
-          for (int d = 0; d < 3; d++) {
-            block.del[d][l] = del[d];
-            block.vr[d][l] = vi[d] - v[3 * j + d];
-            block.wi[d][l] = wi[d];
-            block.wj[d][l] = omega[3 * j + d];
-          }
-          for (int k = 0; k < RECORD; k++) block.history[k][l] = history[k];
-        }
-        if ((nlanes == ContactBlock::SIZE) || (nqueued == queue_capacity)) flush_block();
-      }
-    };
-    if (blocks)
-      pass2(std::true_type());
-    else
-      pass2(std::false_type());
-  }
-  if (nqueued) flush_block();
-  scope.energy = energy_sum;
-  for (int k = 0; k < 6; k++) scope.virial[k] = virial_sum[k];
-  scope.nroll = nroll;
-  scope.nroll_limit = nroll_limit;
-  scope.ntwist = ntwist;
-  scope.ntwist_limit = ntwist_limit;
 }
 
 /* ----------------------------------------------------------------------
@@ -1069,9 +596,8 @@ void PairGranularRognon::eval(LoopScope &scope)
 ------------------------------------------------------------------------- */
 
 static constexpr int RESTART_VERSION = 6;
-static constexpr int RESTART_VALUES = 13, RESTART_FLAGS = 4;
+static constexpr int RESTART_VALUES = coeff_value_count(), RESTART_FLAGS = coeff_flag_count();
 static constexpr int RESTART_VALUES_V2 = 7, RESTART_FLAGS_V2 = 2;
-enum { RESTART_TWIST_NONE = 0, RESTART_TWIST_MARSHALL = 1, RESTART_TWIST_SDS = 2 };
 
 void PairGranularRognon::write_restart_settings(FILE *fp)
 {
@@ -1080,7 +606,7 @@ void PairGranularRognon::write_restart_settings(FILE *fp)
   fwrite(&fncrit_shift, sizeof(double), 1, fp);
   fwrite(&history_terms, sizeof(int), 1, fp);
   fwrite(&radius_growth, sizeof(double), 1, fp);
-  fwrite(&gap_contact, sizeof(int), 1, fp);
+  fwrite(&gap_friction_flag, sizeof(int), 1, fp);
 }
 
 void PairGranularRognon::read_restart_settings(FILE *fp)
@@ -1121,12 +647,12 @@ void PairGranularRognon::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &restart_history_terms, sizeof(int), 1, fp, nullptr, error);
     radius_growth = 1.0;
     if (version >= 4) utils::sfread(FLERR, &radius_growth, sizeof(double), 1, fp, nullptr, error);
-    gap_contact = 0;
-    if (version >= 6) utils::sfread(FLERR, &gap_contact, sizeof(int), 1, fp, nullptr, error);
+    gap_friction_flag = 0;
+    if (version >= 6) utils::sfread(FLERR, &gap_friction_flag, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&fncrit_shift, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&radius_growth, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&gap_contact, 1, MPI_INT, 0, world);
+  MPI_Bcast(&gap_friction_flag, 1, MPI_INT, 0, world);
   MPI_Bcast(restart_layout.data(), 2, MPI_INT, 0, world);
   // the history fix is created anew by init_style(), which checks that the
   // friction terms match the record layout of the restart file
@@ -1140,15 +666,9 @@ void PairGranularRognon::write_restart(FILE *fp)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (setflag[i][j]) {
-        const Param &p = param[i][j];
-        const double values[RESTART_VALUES] = {
-            p.kn,     p.eta_n0,     p.fc,      p.range,   p.kt,          p.x_gt,    p.mu_s,
-            p.k_roll, p.gamma_roll, p.mu_roll, p.k_twist, p.gamma_twist, p.mu_twist};
-        int twist = RESTART_TWIST_NONE;
-        if (p.twisting == TERM_COEFF)
-          twist = p.twist_marshall ? RESTART_TWIST_MARSHALL : RESTART_TWIST_SDS;
-        const int flags[RESTART_FLAGS] = {p.cohesion, p.tangential,
-                                          (p.rolling == TERM_COEFF) ? 1 : 0, twist};
+        double values[RESTART_VALUES];
+        int flags[RESTART_FLAGS];
+        pack_contact_param(param[i][j], values, flags);
         fwrite(values, sizeof(double), RESTART_VALUES, fp);
         fwrite(flags, sizeof(int), RESTART_FLAGS, fp);
       }
@@ -1177,30 +697,7 @@ void PairGranularRognon::read_restart(FILE *fp)
       }
       MPI_Bcast(values, RESTART_VALUES, MPI_DOUBLE, 0, world);
       MPI_Bcast(flags, RESTART_FLAGS, MPI_INT, 0, world);
-      Param &p = param[i][j];
-      p = Param{};
-      p.kn = values[0];
-      p.eta_n0 = values[1];
-      p.fc = values[2];
-      p.range = values[3];
-      p.kt = values[4];
-      p.x_gt = values[5];
-      p.mu_s = values[6];
-      p.cohesion = flags[0];
-      p.tangential = flags[1];
-      if (flags[2]) {
-        p.rolling = TERM_COEFF;
-        p.k_roll = values[7];
-        p.gamma_roll = values[8];
-        p.mu_roll = values[9];
-      }
-      if (flags[3] != RESTART_TWIST_NONE) {
-        p.twisting = TERM_COEFF;
-        p.twist_marshall = (flags[3] == RESTART_TWIST_MARSHALL) ? 1 : 0;
-        p.k_twist = values[10];
-        p.gamma_twist = values[11];
-        p.mu_twist = values[12];
-      }
+      param[i][j] = unpack_contact_param(values, flags);
     }
   }
 }
@@ -1209,24 +706,6 @@ void PairGranularRognon::read_restart(FILE *fp)
    data file: the coefficients in pair_coeff syntax (rolling and twisting
    where pair_coeff gave them; the fixes' terms belong to the input)
 ------------------------------------------------------------------------- */
-
-static std::string coeff_text(const PairGranularRognon::Param &p)
-{
-  std::string text = fmt::format("kn {:.16g} damp {:.16g}", p.kn, p.eta_n0);
-  if (p.cohesion) text += fmt::format(" cohesion {:.16g} {:.16g}", p.fc, p.range);
-  if (p.tangential)
-    text += fmt::format(" tangential {:.16g} {:.16g} {:.16g}", p.kt, p.x_gt, p.mu_s);
-  if (p.rolling == TERM_COEFF)
-    text += fmt::format(" rolling {:.16g} {:.16g} {:.16g}", p.k_roll, p.gamma_roll, p.mu_roll);
-  if (p.twisting == TERM_COEFF) {
-    if (p.twist_marshall)
-      text += " twisting marshall";
-    else
-      text += fmt::format(" twisting sds {:.16g} {:.16g} {:.16g}", p.k_twist, p.gamma_twist,
-                          p.mu_twist);
-  }
-  return text;
-}
 
 void PairGranularRognon::write_data(FILE *fp)
 {
@@ -1247,105 +726,6 @@ void PairGranularRognon::reset_dt()
   dt = update->dt;
 }
 
-/* ----------------------------------------------------------------------
-   position of J in the neighbor list of I, or -1
-------------------------------------------------------------------------- */
-
-int PairGranularRognon::find_neighbor_index(int i, int j)
-{
-  if (!list || (i >= list->inum + list->gnum)) return -1;
-  const int jnum = list->numneigh[i];
-  const int *jlist = list->firstneigh[i];
-  for (int k = 0; k < jnum; k++) {
-    neighprev++;
-    if (neighprev >= jnum) neighprev = 0;
-    if ((jlist[neighprev] & NEIGHMASK) == j) return neighprev;
-  }
-  return -1;
-}
-
-/* ----------------------------------------------------------------------
-   force and energy of one pair, reading but never changing the history:
-   the contact law of the loop with every friction term the scene has
-   svector: 0-2 sliding force on I, 3 its magnitude, 4 overlap, 5 F_n0,
-   6-8 rolling resistance force on I, 9 twisting moment on I about n
-------------------------------------------------------------------------- */
-
-template <int SLIDING, int ROLLING, int TWISTING>
-static void single_contact_forces(const PairGranularRognon::Param &p, const Contact &c, double radi,
-                                  double radj, const double *wi, const double *wj, double *history,
-                                  const HistoryLayout &layout, double dt, ContactForces &out)
-{
-  contact_forces<SLIDING, ROLLING, TWISTING>(p, c, radi, radj, wi, wj, history, layout, dt, false,
-                                             out);
-}
-
-double PairGranularRognon::single(int i, int j, int itype, int jtype, double rsq,
-                                  double /*factor_coul*/, double factor_lj, double &fforce)
-{
-  fforce = 0.0;
-  for (int m = 0; m < single_extra; m++) svector[m] = 0.0;
-  if (factor_lj == 0.0) return 0.0;
-
-  const double radi = atom->radius[i], radj = atom->radius[j];
-  const double radsum = radi + radj;
-  const double r = sqrt(rsq);
-  const double delta = radsum - r;
-  const Param &p = param[itype][jtype];
-  svector[4] = delta;
-
-  if (delta <= 0.0) {
-    if (!p.attracts() || (delta <= -p.range)) return 0.0;
-    if (!gap_contact) {
-      fforce = rognon_gap_force(p.fc, p.range, delta) / r;
-      return rognon_gap_energy(p.fc, p.range, delta);
-    }
-  }
-  double **x = atom->x;
-  double **omega = atom->omega;
-  const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-  const double meff = reduced_mass(atom->rmass[i], atom->rmass[j], atom->mask[i] & freeze_group_bit,
-                                   atom->mask[j] & freeze_group_bit);
-  Contact c;
-  if (gap_contact)
-    touching_contact<COHESION_GAP_CONTACT>(i, j, p, del, rsq, radi, radj, meff, atom->v[i],
-                                           atom->v[j], c);
-  else
-    touching_contact<COHESION_GAP_FORCE>(i, j, p, del, rsq, radi, radj, meff, atom->v[i],
-                                         atom->v[j], c);
-  fforce = c.fntot / r;
-  svector[5] = c.fn0;
-
-  // a copy of the contact record (zero if the pair is not listed as touching)
-  double history[7] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  const int jj = use_history ? find_neighbor_index(i, j) : -1;
-  if ((jj >= 0) && fix_history->firstvalue)
-    for (int k = 0; k < size_history; k++)
-      history[k] = fix_history->firstvalue[i][size_history * jj + k];
-
-  using Evaluate =
-      void (*)(const Param &, const Contact &, double, double, const double *, const double *,
-               double *, const HistoryLayout &, double, ContactForces &);
-  static constexpr Evaluate evaluate[8] = {
-      single_contact_forces<0, 0, 0>, single_contact_forces<0, 0, 1>,
-      single_contact_forces<0, 1, 0>, single_contact_forces<0, 1, 1>,
-      single_contact_forces<1, 0, 0>, single_contact_forces<1, 0, 1>,
-      single_contact_forces<1, 1, 0>, single_contact_forces<1, 1, 1>};
-  const int terms = ((history_terms & HISTORY_SLIDING) ? 4 : 0) |
-      ((history_terms & HISTORY_ROLLING) ? 2 : 0) | ((history_terms & HISTORY_TWISTING) ? 1 : 0);
-  ContactForces out;
-  evaluate[terms](p, c, radi, radj, omega[i], omega[j], history, layout, dt, out);
-  for (int d = 0; d < 3; d++) {
-    svector[d] = out.sliding[d];
-    svector[6 + d] = out.rolling[d];
-  }
-  svector[3] = sqrt(dot3(out.sliding, out.sliding));
-  svector[9] = out.twisting;
-
-  if (delta < 0.0) return rognon_gap_energy(p.fc, p.range, delta);
-  return rognon_contact_energy(p.kn, c.a, delta, p.fc, p.range);
-}
-
 /* ---------------------------------------------------------------------- */
 
 double PairGranularRognon::memory_usage()
@@ -1354,3 +734,4 @@ double PairGranularRognon::memory_usage()
   return (double) n * n * (sizeof(Param) + sizeof(int) + sizeof(double)) +
       (double) shared_law.capacity() * sizeof(int) + scratch.memory_usage();
 }
+

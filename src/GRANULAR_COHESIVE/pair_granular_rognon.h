@@ -49,25 +49,31 @@ class PairGranularRognon : public Pair {
   // the Coulomb limit convention: the shift A of F_n0 (contact_law.h)
   double fncrit() const { return fncrit_shift; }
   // whether pairs within the cohesion range count as contacts (gap_friction)
-  bool gap_friction() const { return gap_contact != 0; }
+  bool gap_friction() const { return gap_friction_flag != 0; }
   // the pair style of the run if it is granular/rognon or its /omp variant
   // (also as a sub-style of hybrid), else nullptr
   static PairGranularRognon *in_use(class Force *);
+  // this rank's contacts that carry the rolling (or twisting) term and those
+  // of them at its Coulomb limit, at the last force computation
+  void friction_tally(bool rolling, double &ncontact, double &nlimit) const;
 
  protected:
-  double fncrit_shift;    // the shift A of F_n0, see doc/pair_granular_rognon.rst
-  int gap_contact;        // 1: every friction term acts across the cohesive gap
+  double fncrit_shift;      // the shift A of F_n0, see doc/pair_granular_rognon.rst
+  int gap_friction_flag;    // 1: every friction term acts across the cohesive gap
 
   Param **param;
   double dt;
   int freeze_group_bit;
-  int any_cohesion, any_range, any_tangential;
+  int any_cohesion, any_gap_cohesion, any_tangential;
   int any_rolling, any_twisting;    // the scene has the term (pair_coeff or fix)
 
   // rolling and twisting for every type pair without them in pair_coeff,
   // evaluated here
-  class FixFrictionRolling *fix_rolling;
-  class FixFrictionTwisting *fix_twisting;
+  const class FixFrictionRolling *fix_rolling;
+  const class FixFrictionTwisting *fix_twisting;
+  // of the last force computation: rolling contacts, at the limit, twisting
+  // contacts, at the limit (this rank's; the fixes' outputs sum them)
+  std::array<double, 4> friction_tallies;
 
   // contact history: one record per contact, the springs of the terms
   // present, in the order sliding (3 values), rolling (3), twisting (1)
@@ -91,7 +97,7 @@ class PairGranularRognon : public Pair {
   int neighprev;    // search start for single()
 
   // touching pairs evaluated in SIMD blocks (pair_style keyword simd)
-  int contact_blocks;
+  int simd_blocks;
 
   // what one contact loop works with: the neighbors of one atom that touch it
   // or feel its cohesion (indices into its neighbor list, found in a first
