@@ -24,7 +24,6 @@ rounds.  Run nothing else on the machine meanwhile.
 """
 
 import argparse
-import os
 import pathlib
 import shutil
 import sys

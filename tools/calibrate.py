@@ -81,7 +81,8 @@ class InputError(ValueError):
 def known_variables():
     """The variables of in.settle and of every parameter set: what --var may set."""
     names = set()
-    for path in [ROOT / "examples/settling/in.settle", *sorted((ROOT / "potentials").glob("*.mod"))]:
+    files = [ROOT / "examples/settling/in.settle", *sorted((ROOT / "potentials").glob("*.mod"))]
+    for path in files:
         for line in path.read_text(encoding="utf-8").splitlines():
             words = line.split()
             if len(words) >= 3 and words[0] == "variable":
@@ -368,8 +369,8 @@ class Study:
                 path, lock_obj=optuna.storages.JournalFileOpenLock(path)))
         else:
             storage = f"sqlite:///{args.out / 'study.db'}"
-        sampler = optuna.samplers.TPESampler(seed=args.sampler_seed + args.worker, multivariate=True,
-                                             group=True, constant_liar=True,
+        sampler = optuna.samplers.TPESampler(seed=args.sampler_seed + args.worker,
+                                             multivariate=True, group=True, constant_liar=True,
                                              n_startup_trials=args.startup)
         self.study = optuna.create_study(study_name="calibration", storage=storage,
                                          sampler=sampler, pruner=self.pruner(),

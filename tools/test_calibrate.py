@@ -3,6 +3,7 @@
 
 import contextlib
 import io
+import math
 import os
 import pathlib
 import signal
@@ -10,7 +11,6 @@ import stat
 import subprocess
 import sys
 import tempfile
-import textwrap
 import time
 import unittest
 
@@ -45,7 +45,8 @@ rows = ["# model {{}} n {{}} tau_ramp {{}} hold {{}} P_targ 1e-3 seed {{}} dt 0.
 for k in range(11):
     t = (tau + hold) * k / 10
     p = 1e-3 * min(1.0, t / tau)
-    rows.append(f"{{t:g}} {{0.05 + (phi - 0.05) * min(1.0, t / tau):.6f}} {{p:g}} {{p:g}} 0.01 1 0 1")
+    phi_t = 0.05 + (phi - 0.05) * min(1.0, t / tau)
+    rows.append(f"{{t:g}} {{phi_t:.6f}} {{p:g}} {{p:g}} 0.01 1 0 1")
 pathlib.Path("settle.dat").write_text("\\n".join(rows) + "\\n")
 pathlib.Path(words[words.index("-log") + 1]).write_text("stand-in\\n")
 with open({calls!r}, "a") as calls:
@@ -125,7 +126,7 @@ class CalibrateTest(unittest.TestCase):
             self.run_folders()) for r in rows))
         # the objective is the worst target's distance in units of its tolerance
         row = rows[7]
-        law = [0.45 + 0.05 * __import__("math").log10(row["gc_Fc"] / 0.3) - 0.01 * row["gc_D"]
+        law = [0.45 + 0.05 * math.log10(row["gc_Fc"] / 0.3) - 0.01 * row["gc_D"]
                / 0.005 * k - 0.002 for k in range(3)]     # seed 2231: -0.002
         if row["gc_fncrit"] != "net":
             law = [phi - 0.2 * float(row["gc_fncrit"].split()[1]) ** 0.5 for phi in law]
