@@ -474,6 +474,10 @@ TEST(FrictionBadInput, ErrorsNameTheOffendingWord)
        "run 0 post no", "tangential"},
       {pair + "run 0 post no\nfix r all friction/rolling 1 2 3", "run 0 post no",
        "before the first run"},
+      // the message says where each term comes from
+      {"pair_style granular/rognon\npair_coeff * * kn 1000 damp 10 tangential 285.7 0.5 0.5 "
+       "rolling 1 2 3\nrun 0 post no\nfix t all friction/twisting marshall",
+       "run 0 post no", "rolling (pair_coeff rolling) + twisting (fix friction/twisting)"},
   };
   for (const auto &[setup, command, expected] : cases) {
     Lammps lmp;

@@ -369,12 +369,17 @@ void PairGranularRognon::init_style()
    the friction terms of the scene and the layout of the contact record
 ------------------------------------------------------------------------- */
 
-static std::string history_description(int terms, int sliding, int rolling, int twisting)
+// the friction terms of a record layout, each with where it comes from when
+// known (a restart file's terms: not known)
+static std::string history_description(int terms, const std::array<std::string, 3> &sources)
 {
+  static const char *const term_names[3] = {"sliding", "rolling", "twisting"};
   std::vector<std::string> names;
-  if (terms & sliding) names.emplace_back("sliding (pair_coeff tangential)");
-  if (terms & rolling) names.emplace_back("rolling (fix friction/rolling)");
-  if (terms & twisting) names.emplace_back("twisting (fix friction/twisting)");
+  for (int k = 0; k < 3; k++) {
+    if (!(terms & (1 << k))) continue;
+    names.emplace_back(term_names[k]);
+    if (!sources[k].empty()) names.back() += " (" + sources[k] + ")";
+  }
   return names.empty() ? std::string("no friction terms") : utils::join_words(names, " + ");
 }
 
@@ -385,21 +390,41 @@ void PairGranularRognon::setup_history()
   if (any_rolling) terms |= HISTORY_ROLLING;
   if (any_twisting) terms |= HISTORY_TWISTING;
 
+  // where the input's terms come from: pair_coeff, the fixes or both
+  bool coeff_rolling = false, coeff_twisting = false;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (setflag[i][j]) {
+        coeff_rolling |= (param[i][j].rolling == TERM_COEFF);
+        coeff_twisting |= (param[i][j].twisting == TERM_COEFF);
+      }
+  auto source = [](bool coeff, const char *keyword, bool fix, const char *style) {
+    std::vector<std::string> from;
+    if (coeff) from.push_back(fmt::format("pair_coeff {}", keyword));
+    if (fix) from.push_back(fmt::format("fix {}", style));
+    return utils::join_words(from, " and ");
+  };
+  const std::array<std::string, 3> input_sources = {
+      "pair_coeff tangential", source(coeff_rolling, "rolling", fix_rolling, "friction/rolling"),
+      source(coeff_twisting, "twisting", fix_twisting, "friction/twisting")};
   auto describe = [&](int bits) {
-    return history_description(bits, HISTORY_SLIDING, HISTORY_ROLLING, HISTORY_TWISTING);
+    return history_description(bits, input_sources);
+  };
+  auto describe_file = [](int bits) {
+    return history_description(bits, {"", "", ""});
   };
   if ((restart_history_terms > 0) && (restart_history_terms != terms))
     error->all(FLERR,
                "The restart file holds contact history of pair granular/rognon for {}, the input "
                "defines {}: define the same friction terms before the first run after "
                "read_restart",
-               describe(restart_history_terms), describe(terms));
+               describe_file(restart_history_terms), describe(terms));
   restart_history_terms = -1;
   if (fix_history && (terms != history_terms))
     error->all(FLERR,
                "The contact history of pair granular/rognon was set up for {}, the input now "
                "defines {}: define all friction terms before the first run and keep them",
-               describe(history_terms), describe(terms));
+               describe_file(history_terms), describe(terms));
 
   history_terms = terms;
   const bool sliding = terms & HISTORY_SLIDING, rolling = terms & HISTORY_ROLLING;
@@ -734,4 +759,3 @@ double PairGranularRognon::memory_usage()
   return (double) n * n * (sizeof(Param) + sizeof(int) + sizeof(double)) +
       (double) shared_law.capacity() * sizeof(int) + scratch.memory_usage();
 }
-
