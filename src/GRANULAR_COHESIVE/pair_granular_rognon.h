@@ -146,6 +146,8 @@ class PairGranularRognon : public Pair {
   void setup_history();
   template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG>
   void eval(LoopScope &);
+  // one run of the contact loop over a share of the list (pair_granular_rognon_loop.cpp)
+  template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG> class ContactLoopRun;
 
   // the contact loop specialised for the terms of the scene and evflag
   using ContactLoop = void (PairGranularRognon::*)(LoopScope &);

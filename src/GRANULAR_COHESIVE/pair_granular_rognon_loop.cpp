@@ -162,58 +162,70 @@ void PairGranularRognon::coincident_centres(int i, int j) const
    random, so a single pass mispredicts the touching test about once per
    neighbor.  With contact blocks (the default build, with friction) the
    second pass gathers touching pairs into a ContactBlock, evaluated in SIMD
-   when it is full or the loop ends; forces, torques and springs are then applied in
-   neighbor-list order, so every sum is formed in the same order as one
-   contact at a time.  Everything the loop reads of the pair style and of
-   atom I is copied to locals first: members and atom->... would be
-   reloaded after every store, since the compiler must assume they alias
-   the force arrays.
+   when it is full or the loop ends; forces, torques and springs are then
+   applied in neighbor-list order, so every sum is formed in the same order
+   as one contact at a time.  Everything the loop reads of the pair style
+   and of atom->... is copied into the run first: read through the pair it
+   would be reloaded after every store, since the compiler must assume it
+   aliases the force arrays.
 ------------------------------------------------------------------------- */
 
 template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG>
-void PairGranularRognon::eval(LoopScope &scope)
-{
-  constexpr bool HISTORY = SLIDING || ROLLING || TWISTING;
-  constexpr int RECORD = history_size(SLIDING, ROLLING, TWISTING);
+class PairGranularRognon::ContactLoopRun {
+  static constexpr bool HISTORY = SLIDING || ROLLING || TWISTING;
+  static constexpr int RECORD = history_size(SLIDING, ROLLING, TWISTING);
+
+ public:
+  ContactLoopRun(PairGranularRognon &pair, LoopScope &scope);
+  void run();
+
+ private:
+  // atom I of the loop, what its neighbors need of it
+  struct AtomI {
+    int i;
+    double xi[3], vi[3];
+    const double *wi;
+    double radi, mi;
+    int maski;
+    const Param *parami;    // its row of the law table
+    const int *jlist;
+    int jnum;
+    int *touch;
+    double *allhistory;
+  };
+
+  int list_interacting(const AtomI &a);
+  template <bool BLOCKS> void evaluate_listed(const AtomI &a, int nlisted);
+  void queue_pair(const AtomI &a, int j, const Param &p, const double *del, double rsq, double radj,
+                  bool gap, double *history);
+  void flush_block();
+  void add_gap_pair(int i, int j, const Param &p, const double *del, double rsq);
+  void add_touching_pair(int i, int j, const Param &p, const double *del, const ContactForces &out,
+                         double a, double delta);
+  void tally(int i, int j, double fx, double fy, double fz, const double *del);
+
+  PairGranularRognon &pair;
+  LoopScope &scope;
 
   // per-atom vectors as flat arrays: one load less per access than x[j][d]
-  auto flat = [](double **array) {
-    return array ? array[0] : nullptr;
-  };
-  const double *_noalias const x = flat(atom->x);
-  const double *_noalias const v = flat(atom->v);
-  const double *_noalias const omega = flat(atom->omega);
-  double *_noalias const f = scope.f;
-  double *_noalias const torque = scope.torque;
-  const double *_noalias const radius = atom->radius;
-  const double *_noalias const rmass = atom->rmass;
-  const int *_noalias const type = atom->type;
-  const int *_noalias const mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
-  const int freeze_bit = freeze_group_bit;
-  const double *special_lj = force->special_lj;
-  const bool history_update = (update->setupflag == 0);
-  const HistoryLayout springs = layout;
-  const double timestep = dt;
-  LoopScratch &work = *scope.scratch;
-  int *_noalias const listed = work.interacting.data();
-  double *_noalias geometry = work.interacting_geometry.data();
-  const Param *const laws = param[0];
-  const int *const shared_laws = shared_law.data();
-  // without friction a contact is too cheap for the gather and scatter of a block
-  const bool blocks = HISTORY && simd_blocks;
-
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  int **firsttouch = HISTORY ? fix_history->firstflag : nullptr;
-  double **firsthistory = HISTORY ? fix_history->firstvalue : nullptr;
-
-  double nroll = 0.0, nroll_limit = 0.0, ntwist = 0.0, ntwist_limit = 0.0;
-  ThrData *const thr = scope.thr;
-
-  double evdwl = 0.0;
+  const double *_noalias const x, *_noalias const v, *_noalias const omega;
+  double *_noalias const f, *_noalias const torque;
+  const double *_noalias const radius, *_noalias const rmass;
+  const int *_noalias const type, *_noalias const mask;
+  const int nlocal, newton_pair, freeze_bit;
+  const double *const special_lj;
+  const bool history_update;
+  const HistoryLayout springs;
+  const double timestep;
+  LoopScratch &work;
+  int *_noalias const listed;
+  double *_noalias geometry;
+  const Param *const laws;
+  const int *const shared_laws;
+  const bool blocks;    // without friction a contact is too cheap for a block's gather and scatter
+  const int *const ilist, *const numneigh;
+  int **const firstneigh, **const firsttouch;
+  double **const firsthistory;
 
   // the global energy and virial are summed here as ev_tally_xyz() sums them
   // (the same operations in the same order), without a call per pair that
@@ -221,246 +233,319 @@ void PairGranularRognon::eval(LoopScope &scope)
   // every step); only per-atom tallies call tally_pair().  The plain style
   // lets ev_tally_xyz() sum the globals of such steps too, /omp sums them here
   // for every step, so that threads add them in a fixed order
-  const bool per_atom = EVFLAG && (eflag_atom || vflag_atom || cvflag_atom);
-  const bool sum_globals = EVFLAG && (!per_atom || thr);
-  double energy_sum = 0.0;
+  const bool per_atom, sum_globals;
+  double evdwl = 0.0, energy_sum = 0.0;
   double virial_sum[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  auto tally = [&](int i, int j, double fx, double fy, double fz, const double *del) {
-    if (per_atom) tally_pair(i, j, nlocal, newton_pair, evdwl, fx, fy, fz, del, thr);
-    if (!sum_globals) return;
-    if (eflag_global) {
-      if (newton_pair) {
-        energy_sum += evdwl;
-      } else {
-        const double half = 0.5 * evdwl;
-        if (i < nlocal) energy_sum += half;
-        if (j < nlocal) energy_sum += half;
-      }
-    }
-    if (!vflag_global) return;
-    const double w[6] = {del[0] * fx, del[1] * fy, del[2] * fz,
-                         del[0] * fy, del[0] * fz, del[1] * fz};
-    if (newton_pair) {
-      for (int k = 0; k < 6; k++) virial_sum[k] += w[k];
-      return;
-    }
-    if (i < nlocal)
-      for (int k = 0; k < 6; k++) virial_sum[k] += 0.5 * w[k];
-    if (j < nlocal)
-      for (int k = 0; k < 6; k++) virial_sum[k] += 0.5 * w[k];
-  };
-
-  // cohesion across the gap of I and J
-  auto add_gap_pair = [&](int i, int j, const Param &p, const double *del, double rsq) {
-    const bool to_j = newton_pair || (j < nlocal);
-    const double r = sqrt(rsq);
-    const double delta = radius[i] + radius[j] - r;
-    const double fscale = rognon_gap_force(p.fc, p.range, delta) / r;
-    const double fx = del[0] * fscale, fy = del[1] * fscale, fz = del[2] * fscale;
-    add_pair_force(f, i, j, fx, fy, fz, to_j);
-    if (EVFLAG) {
-      if (eflag_either) evdwl = rognon_gap_energy(p.fc, p.range, delta);
-      tally(i, j, fx, fy, fz, del);
-    }
-  };
-
-  // forces and torques of a contact with contact radius a and overlap delta
-  auto add_touching_pair = [&](int i, int j, const Param &p, const double *del,
-                               const ContactForces &out, double a, double delta) {
-    const bool to_j = newton_pair || (j < nlocal);
-    const double fx = out.force[0], fy = out.force[1], fz = out.force[2];
-    if (HISTORY) {
-      for (int d = 0; d < 3; d++) torque[3 * i + d] += out.torque_i[d];
-      if (to_j)
-        for (int d = 0; d < 3; d++) torque[3 * j + d] += out.torque_j[d];
-      // a contact with a ghost is seen by both owners: each counts half
-      const double weight = to_j ? 1.0 : 0.5;
-      if (ROLLING && p.rolling) {
-        nroll += weight;
-        if (out.rolling_limit) nroll_limit += weight;
-      }
-      if (TWISTING && p.twisting) {
-        ntwist += weight;
-        if (out.twisting_limit) ntwist_limit += weight;
-      }
-    }
-
-    add_pair_force(f, i, j, fx, fy, fz, to_j);
-
-    if (EVFLAG) {
-      if (eflag_either) {
-        // without cohesion F_c = 0: the Hertz energy alone
-        if ((COHESION == COHESION_GAP_CONTACT) && (delta < 0.0))
-          evdwl = rognon_gap_energy(p.fc, p.range, delta);
-        else
-          evdwl = rognon_contact_energy(p.kn, a, delta, p.fc, p.range);
-      }
-      tally(i, j, fx, fy, fz, del);
-    }
-  };
+  double nroll = 0.0, nroll_limit = 0.0, ntwist = 0.0, ntwist_limit = 0.0;
 
   // the queued pairs: the block's touching ones in SIMD, then every pair in list order
-  ContactBlock &block = *work.block;
-  BlockEntry *const queue = work.queue.data();
-  const int queue_capacity = static_cast<int>(work.queue.size());
+  ContactBlock &block;
+  BlockEntry *const queue;
+  const int queue_capacity;
   int nlanes = 0, nqueued = 0;
   bool mixed_laws = false;
-  auto flush_block = [&]() {
-    if constexpr (HISTORY) {
-      if (nlanes > 0) {
-        const Param &law = laws[block.law[0]];
-        if (!mixed_laws && history_update && fits_one_law<SLIDING, ROLLING, TWISTING>(law))
-          evaluate_block<COHESION, SLIDING, ROLLING, TWISTING, true>(block, nlanes, &law, timestep,
-                                                                     true);
-        else
-          evaluate_block<COHESION, SLIDING, ROLLING, TWISTING, false>(block, nlanes, laws, timestep,
-                                                                      history_update);
-      }
+};
+
+static const double *flat(double **array)
+{
+  return array ? array[0] : nullptr;
+}
+
+template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG>
+PairGranularRognon::ContactLoopRun<COHESION, SLIDING, ROLLING, TWISTING, EVFLAG>::ContactLoopRun(
+    PairGranularRognon &pair_, LoopScope &scope_) :
+    pair(pair_),
+    scope(scope_), x(flat(pair_.atom->x)), v(flat(pair_.atom->v)), omega(flat(pair_.atom->omega)),
+    f(scope_.f), torque(scope_.torque), radius(pair_.atom->radius), rmass(pair_.atom->rmass),
+    type(pair_.atom->type), mask(pair_.atom->mask), nlocal(pair_.atom->nlocal),
+    newton_pair(pair_.force->newton_pair), freeze_bit(pair_.freeze_group_bit),
+    special_lj(pair_.force->special_lj), history_update(pair_.update->setupflag == 0),
+    springs(pair_.layout), timestep(pair_.dt), work(*scope_.scratch),
+    listed(work.interacting.data()), geometry(work.interacting_geometry.data()),
+    laws(pair_.param[0]), shared_laws(pair_.shared_law.data()),
+    blocks(HISTORY && pair_.simd_blocks), ilist(pair_.list->ilist), numneigh(pair_.list->numneigh),
+    firstneigh(pair_.list->firstneigh),
+    firsttouch(HISTORY ? pair_.fix_history->firstflag : nullptr),
+    firsthistory(HISTORY ? pair_.fix_history->firstvalue : nullptr),
+    per_atom(EVFLAG && (pair_.eflag_atom || pair_.vflag_atom || pair_.cvflag_atom)),
+    sum_globals(EVFLAG && (!per_atom || scope_.thr)), block(*work.block), queue(work.queue.data()),
+    queue_capacity(static_cast<int>(work.queue.size()))
+{
+}
+
+template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG>
+void PairGranularRognon::ContactLoopRun<COHESION, SLIDING, ROLLING, TWISTING, EVFLAG>::tally(
+    int i, int j, double fx, double fy, double fz, const double *del)
+{
+  if (per_atom) pair.tally_pair(i, j, nlocal, newton_pair, evdwl, fx, fy, fz, del, scope.thr);
+  if (!sum_globals) return;
+  if (pair.eflag_global) {
+    if (newton_pair) {
+      energy_sum += evdwl;
+    } else {
+      const double half = 0.5 * evdwl;
+      if (i < nlocal) energy_sum += half;
+      if (j < nlocal) energy_sum += half;
     }
-    for (int q = 0; q < nqueued; q++) {
-      const BlockEntry &entry = queue[q];
-      const int l = entry.lane;
-      if (l < 0) {
-        add_gap_pair(entry.i, entry.j, laws[entry.law], entry.del, entry.rsq);
+  }
+  if (!pair.vflag_global) return;
+  const double w[6] = {del[0] * fx, del[1] * fy, del[2] * fz,
+                       del[0] * fy, del[0] * fz, del[1] * fz};
+  if (newton_pair) {
+    for (int k = 0; k < 6; k++) virial_sum[k] += w[k];
+    return;
+  }
+  if (i < nlocal)
+    for (int k = 0; k < 6; k++) virial_sum[k] += 0.5 * w[k];
+  if (j < nlocal)
+    for (int k = 0; k < 6; k++) virial_sum[k] += 0.5 * w[k];
+}
+
+// cohesion across the gap of I and J
+template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG>
+GC_INLINE void
+PairGranularRognon::ContactLoopRun<COHESION, SLIDING, ROLLING, TWISTING, EVFLAG>::add_gap_pair(
+    int i, int j, const Param &p, const double *del, double rsq)
+{
+  const bool to_j = newton_pair || (j < nlocal);
+  const double r = sqrt(rsq);
+  const double delta = radius[i] + radius[j] - r;
+  const double fscale = rognon_gap_force(p.fc, p.range, delta) / r;
+  const double fx = del[0] * fscale, fy = del[1] * fscale, fz = del[2] * fscale;
+  add_pair_force(f, i, j, fx, fy, fz, to_j);
+  if (EVFLAG) {
+    if (pair.eflag_either) evdwl = rognon_gap_energy(p.fc, p.range, delta);
+    tally(i, j, fx, fy, fz, del);
+  }
+}
+
+// forces and torques of a contact with contact radius a and overlap delta
+template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG>
+GC_INLINE void
+PairGranularRognon::ContactLoopRun<COHESION, SLIDING, ROLLING, TWISTING, EVFLAG>::add_touching_pair(
+    int i, int j, const Param &p, const double *del, const ContactForces &out, double a,
+    double delta)
+{
+  const bool to_j = newton_pair || (j < nlocal);
+  const double fx = out.force[0], fy = out.force[1], fz = out.force[2];
+  if (HISTORY) {
+    for (int d = 0; d < 3; d++) torque[3 * i + d] += out.torque_i[d];
+    if (to_j)
+      for (int d = 0; d < 3; d++) torque[3 * j + d] += out.torque_j[d];
+    // a contact with a ghost is seen by both owners: each counts half
+    const double weight = to_j ? 1.0 : 0.5;
+    if (ROLLING && p.rolling) {
+      nroll += weight;
+      if (out.rolling_limit) nroll_limit += weight;
+    }
+    if (TWISTING && p.twisting) {
+      ntwist += weight;
+      if (out.twisting_limit) ntwist_limit += weight;
+    }
+  }
+
+  add_pair_force(f, i, j, fx, fy, fz, to_j);
+
+  if (EVFLAG) {
+    if (pair.eflag_either) {
+      // without cohesion F_c = 0: the Hertz energy alone
+      if ((COHESION == COHESION_GAP_CONTACT) && (delta < 0.0))
+        evdwl = rognon_gap_energy(p.fc, p.range, delta);
+      else
+        evdwl = rognon_contact_energy(p.kn, a, delta, p.fc, p.range);
+    }
+    tally(i, j, fx, fy, fz, del);
+  }
+}
+
+// the queued pairs: the block's touching ones in SIMD, then every pair in list order
+template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG>
+void PairGranularRognon::ContactLoopRun<COHESION, SLIDING, ROLLING, TWISTING, EVFLAG>::flush_block()
+{
+  if constexpr (HISTORY) {
+    if (nlanes > 0) {
+      const Param &law = laws[block.law[0]];
+      if (!mixed_laws && history_update && fits_one_law<SLIDING, ROLLING, TWISTING>(law))
+        evaluate_block<COHESION, SLIDING, ROLLING, TWISTING, true>(block, nlanes, &law, timestep,
+                                                                   true);
+      else
+        evaluate_block<COHESION, SLIDING, ROLLING, TWISTING, false>(block, nlanes, laws, timestep,
+                                                                    history_update);
+    }
+  }
+  for (int q = 0; q < nqueued; q++) {
+    const BlockEntry &entry = queue[q];
+    const int l = entry.lane;
+    if (l < 0) {
+      add_gap_pair(entry.i, entry.j, laws[entry.law], entry.del, entry.rsq);
+      continue;
+    }
+    for (int k = 0; k < RECORD; k++) entry.history[k] = block.history[k][l];
+    ContactForces out;
+    double del[3];
+    for (int d = 0; d < 3; d++) {
+      del[d] = block.del[d][l];
+      out.force[d] = block.force[d][l];
+      out.torque_i[d] = block.torque_i[d][l];
+      out.torque_j[d] = block.torque_j[d][l];
+    }
+    out.rolling_limit = block.rolling_limit[l];
+    out.twisting_limit = block.twisting_limit[l];
+    add_touching_pair(entry.i, entry.j, laws[block.law[l]], del, out, block.a[l], block.delta[l]);
+  }
+  nlanes = nqueued = 0;
+  mixed_laws = false;
+}
+
+// pass 1: which neighbors of I interact, and where they are; their number
+template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG>
+GC_INLINE int
+PairGranularRognon::ContactLoopRun<COHESION, SLIDING, ROLLING, TWISTING, EVFLAG>::list_interacting(
+    const AtomI &a)
+{
+  int nlisted = 0;
+  for (int jj = 0; jj < a.jnum; jj++) {
+    const int j = a.jlist[jj] & NEIGHMASK;
+    double *_noalias const g = &geometry[4 * nlisted];
+    g[0] = a.xi[0] - x[3 * j];
+    g[1] = a.xi[1] - x[3 * j + 1];
+    g[2] = a.xi[2] - x[3 * j + 2];
+    const double rsq = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+    g[3] = rsq;
+    const double radsum = a.radi + radius[j];
+    const bool touching = rsq < radsum * radsum;
+    bool interacts = touching;
+    if (COHESION) {
+      const double reach = radsum + a.parami[type[j]].range;
+      interacts = rsq < reach * reach;
+    }
+    listed[nlisted] = jj;
+    nlisted += interacts ? 1 : 0;
+    // friction springs are gone when a contact opens (rare: worth a branch)
+    const bool in_contact = (COHESION == COHESION_GAP_CONTACT) ? interacts : touching;
+    if (HISTORY && (a.touch[jj] & !in_contact)) {
+      a.touch[jj] = 0;
+      double *history = &a.allhistory[RECORD * jj];
+      for (int k = 0; k < RECORD; k++) history[k] = 0.0;
+    }
+  }
+  return nlisted;
+}
+
+// a pair of pass 2 into the queue of the block (lane -1: the cohesion of a gap)
+template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG>
+GC_INLINE void
+PairGranularRognon::ContactLoopRun<COHESION, SLIDING, ROLLING, TWISTING, EVFLAG>::queue_pair(
+    const AtomI &a, int j, const Param &p, const double *del, double rsq, double radj, bool gap,
+    double *history)
+{
+  BlockEntry &entry = queue[nqueued++];
+  entry.i = a.i;
+  entry.j = j;
+  if (gap) {
+    entry.lane = -1;
+    entry.law = static_cast<int>(&p - laws);
+    for (int d = 0; d < 3; d++) entry.del[d] = del[d];
+    entry.rsq = rsq;
+  } else {
+    if (rsq == 0.0) pair.coincident_centres(a.i, j);
+    const int l = nlanes++;
+    entry.lane = l;
+    entry.history = history;
+    block.law[l] = shared_laws[&p - laws];
+    mixed_laws |= (block.law[l] != block.law[0]);
+    block.rsq[l] = rsq;
+    block.radi[l] = a.radi;
+    block.radj[l] = radj;
+    block.mi[l] = a.mi;
+    block.mj[l] = rmass[j];
+    block.fixed_i[l] = a.maski & freeze_bit;
+    block.fixed_j[l] = mask[j] & freeze_bit;
+    for (int d = 0; d < 3; d++) {
+      block.del[d][l] = del[d];
+      block.vr[d][l] = a.vi[d] - v[3 * j + d];
+      block.wi[d][l] = a.wi[d];
+      block.wj[d][l] = omega[3 * j + d];
+    }
+    for (int k = 0; k < RECORD; k++) block.history[k][l] = history[k];
+  }
+  if ((nlanes == ContactBlock::SIZE) || (nqueued == queue_capacity)) flush_block();
+}
+
+// pass 2: forces of the listed pairs, one at a time or through the block
+template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG>
+template <bool BLOCKS>
+GC_INLINE void
+PairGranularRognon::ContactLoopRun<COHESION, SLIDING, ROLLING, TWISTING, EVFLAG>::evaluate_listed(
+    const AtomI &a, int nlisted)
+{
+  const int i = a.i;
+  for (int kk = 0; kk < nlisted; kk++) {
+    const int jj = listed[kk];
+    int j = a.jlist[jj];
+    // special bits are rare in granular systems: test them before the table
+    if (pair.sbmask(j) && (special_lj[pair.sbmask(j)] == 0.0)) continue;
+    j &= NEIGHMASK;
+
+    const double *g = &geometry[4 * kk];
+    const double del[3] = {g[0], g[1], g[2]};
+    const double rsq = g[3];
+    const double radj = radius[j];
+    const double radsum = a.radi + radj;
+    const Param &p = a.parami[type[j]];
+    // across the gap: the cohesive force alone, or a contact (gap_friction)
+    const bool gap = (COHESION == COHESION_GAP_FORCE) && (rsq >= radsum * radsum);
+    double *history = HISTORY ? &a.allhistory[RECORD * jj] : nullptr;
+    if (HISTORY && !gap) a.touch[jj] = 1;
+
+    if constexpr (BLOCKS) {
+      queue_pair(a, j, p, del, rsq, radj, gap, history);
+    } else {
+      if (gap) {
+        add_gap_pair(i, j, p, del, rsq);
         continue;
       }
-      for (int k = 0; k < RECORD; k++) entry.history[k] = block.history[k][l];
+      Contact c;
+      pair.touching_contact<COHESION>(
+          i, j, p, del, rsq, a.radi, radj,
+          reduced_mass(a.mi, rmass[j], a.maski & freeze_bit, mask[j] & freeze_bit), a.vi, &v[3 * j],
+          c);
       ContactForces out;
-      double del[3];
-      for (int d = 0; d < 3; d++) {
-        del[d] = block.del[d][l];
-        out.force[d] = block.force[d][l];
-        out.torque_i[d] = block.torque_i[d][l];
-        out.torque_j[d] = block.torque_j[d][l];
-      }
-      out.rolling_limit = block.rolling_limit[l];
-      out.twisting_limit = block.twisting_limit[l];
-      add_touching_pair(entry.i, entry.j, laws[block.law[l]], del, out, block.a[l], block.delta[l]);
+      contact_forces<SLIDING, ROLLING, TWISTING, COHESION == COHESION_GAP_CONTACT>(
+          p, c, a.radi, radj, a.wi, &omega[3 * j], history, springs, timestep, history_update, out);
+      add_touching_pair(i, j, p, del, out, c.a, c.delta);
     }
-    nlanes = nqueued = 0;
-    mixed_laws = false;
-  };
+  }
+}
 
+template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG>
+void PairGranularRognon::ContactLoopRun<COHESION, SLIDING, ROLLING, TWISTING, EVFLAG>::run()
+{
   for (int ii = scope.ifrom; ii < scope.ito; ii++) {
     const int i = ilist[ii];
-    const double xi[3] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
-    const double vi[3] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
-    const double *wi = &omega[3 * i];
-    const double radi = radius[i], mi = rmass[i];
-    const int maski = mask[i];
-    const Param *parami = param[type[i]];
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    int *touch = HISTORY ? firsttouch[i] : nullptr;
-    double *allhistory = HISTORY ? firsthistory[i] : nullptr;
-    if (4 * jnum > static_cast<int>(work.interacting_geometry.size())) {
-      work.interacting_geometry.resize(4 * jnum);
+    const AtomI a = {i,
+                     {x[3 * i], x[3 * i + 1], x[3 * i + 2]},
+                     {v[3 * i], v[3 * i + 1], v[3 * i + 2]},
+                     &omega[3 * i],
+                     radius[i],
+                     rmass[i],
+                     mask[i],
+                     pair.param[type[i]],
+                     firstneigh[i],
+                     numneigh[i],
+                     HISTORY ? firsttouch[i] : nullptr,
+                     HISTORY ? firsthistory[i] : nullptr};
+    if (4 * a.jnum > static_cast<int>(work.interacting_geometry.size())) {
+      work.interacting_geometry.resize(4 * a.jnum);
       geometry = work.interacting_geometry.data();
     }
-
-    // pass 1: which neighbors interact, and where they are
-    int nlisted = 0;
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      double *_noalias const g = &geometry[4 * nlisted];
-      g[0] = xi[0] - x[3 * j];
-      g[1] = xi[1] - x[3 * j + 1];
-      g[2] = xi[2] - x[3 * j + 2];
-      const double rsq = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
-      g[3] = rsq;
-      const double radsum = radi + radius[j];
-      const bool touching = rsq < radsum * radsum;
-      bool interacts = touching;
-      if (COHESION) {
-        const double reach = radsum + parami[type[j]].range;
-        interacts = rsq < reach * reach;
-      }
-      listed[nlisted] = jj;
-      nlisted += interacts ? 1 : 0;
-      // friction springs are gone when a contact opens (rare: worth a branch)
-      const bool in_contact = (COHESION == COHESION_GAP_CONTACT) ? interacts : touching;
-      if (HISTORY && (touch[jj] & !in_contact)) {
-        touch[jj] = 0;
-        double *history = &allhistory[RECORD * jj];
-        for (int k = 0; k < RECORD; k++) history[k] = 0.0;
-      }
-    }
-
-    // pass 2: forces of the interacting pairs; the choice of path is made
-    // per atom, so that each loop keeps its own values in registers
-    auto pass2 = [&](auto to_blocks) {
-      for (int kk = 0; kk < nlisted; kk++) {
-        const int jj = listed[kk];
-        int j = jlist[jj];
-        // special bits are rare in granular systems: test them before the table
-        if (sbmask(j) && (special_lj[sbmask(j)] == 0.0)) continue;
-        j &= NEIGHMASK;
-
-        const double *g = &geometry[4 * kk];
-        const double del[3] = {g[0], g[1], g[2]};
-        const double rsq = g[3];
-        const double radj = radius[j];
-        const double radsum = radi + radj;
-        const Param &p = parami[type[j]];
-        // across the gap: the cohesive force alone, or a contact (gap_friction)
-        const bool gap = (COHESION == COHESION_GAP_FORCE) && (rsq >= radsum * radsum);
-        double *history = HISTORY ? &allhistory[RECORD * jj] : nullptr;
-        if (HISTORY && !gap) touch[jj] = 1;
-
-        if constexpr (!decltype(to_blocks)::value) {
-          if (gap) {
-            add_gap_pair(i, j, p, del, rsq);
-            continue;
-          }
-          Contact c;
-          touching_contact<COHESION>(
-              i, j, p, del, rsq, radi, radj,
-              reduced_mass(mi, rmass[j], maski & freeze_bit, mask[j] & freeze_bit), vi, &v[3 * j],
-              c);
-          ContactForces out;
-          contact_forces<SLIDING, ROLLING, TWISTING, COHESION == COHESION_GAP_CONTACT>(
-              p, c, radi, radj, wi, &omega[3 * j], history, springs, timestep, history_update, out);
-          add_touching_pair(i, j, p, del, out, c.a, c.delta);
-          continue;
-        }
-
-        BlockEntry &entry = queue[nqueued++];
-        entry.i = i;
-        entry.j = j;
-        if (gap) {
-          entry.lane = -1;
-          entry.law = static_cast<int>(&p - laws);
-          for (int d = 0; d < 3; d++) entry.del[d] = del[d];
-          entry.rsq = rsq;
-        } else {
-          if (rsq == 0.0) coincident_centres(i, j);
-          const int l = nlanes++;
-          entry.lane = l;
-          entry.history = history;
-          block.law[l] = shared_laws[&p - laws];
-          mixed_laws |= (block.law[l] != block.law[0]);
-          block.rsq[l] = rsq;
-          block.radi[l] = radi;
-          block.radj[l] = radj;
-          block.mi[l] = mi;
-          block.mj[l] = rmass[j];
-          block.fixed_i[l] = maski & freeze_bit;
-          block.fixed_j[l] = mask[j] & freeze_bit;
-          for (int d = 0; d < 3; d++) {
-            block.del[d][l] = del[d];
-            block.vr[d][l] = vi[d] - v[3 * j + d];
-            block.wi[d][l] = wi[d];
-            block.wj[d][l] = omega[3 * j + d];
-          }
-          for (int k = 0; k < RECORD; k++) block.history[k][l] = history[k];
-        }
-        if ((nlanes == ContactBlock::SIZE) || (nqueued == queue_capacity)) flush_block();
-      }
-    };
+    const int nlisted = list_interacting(a);
+    // the choice of path is made per atom, so that each loop keeps its own
+    // values in registers
     if (blocks)
-      pass2(std::true_type());
+      evaluate_listed<true>(a, nlisted);
     else
-      pass2(std::false_type());
+      evaluate_listed<false>(a, nlisted);
   }
   if (nqueued) flush_block();
   scope.energy = energy_sum;
@@ -469,6 +554,12 @@ void PairGranularRognon::eval(LoopScope &scope)
   scope.nroll_limit = nroll_limit;
   scope.ntwist = ntwist;
   scope.ntwist_limit = ntwist_limit;
+}
+
+template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG>
+void PairGranularRognon::eval(LoopScope &scope)
+{
+  ContactLoopRun<COHESION, SLIDING, ROLLING, TWISTING, EVFLAG>(*this, scope).run();
 }
 
 /* ----------------------------------------------------------------------
@@ -551,4 +642,3 @@ double PairGranularRognon::single(int i, int j, int itype, int jtype, double rsq
   if (delta < 0.0) return rognon_gap_energy(p.fc, p.range, delta);
   return rognon_contact_energy(p.kn, c.a, delta, p.fc, p.range);
 }
-
