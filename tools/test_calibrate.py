@@ -38,6 +38,8 @@ if var["model"] == "4":
 else:
     phi = 0.6
 phi -= 1e-3 * (int(var["seed"]) % 3)
+with open({calls!r} + ".started", "a") as started:
+    started.write(os.getcwd() + "\\n")
 time.sleep(float(os.environ.get("FAKE_SECONDS", "0")))
 rows = ["# model {{}} n {{}} tau_ramp {{}} hold {{}} P_targ 1e-3 seed {{}} dt 0.01".format(
             var["model"], var["n"], var["tau"], hold, var["seed"]),
@@ -153,9 +155,13 @@ class CalibrateTest(unittest.TestCase):
         process = subprocess.Popen([sys.executable, str(TOOL), *self.argv(6)], env=env,
                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                                    start_new_session=True)
+        # killed while a run goes (started, not finished): its trial is left running
+        started = pathlib.Path(str(self.calls) + ".started")
         deadline = time.time() + 120
-        while time.time() < deadline and len(self.run_folders()) < 5:
-            time.sleep(0.1)
+        while time.time() < deadline and not (
+                len(self.run_folders()) >= 5 and started.exists()
+                and len(started.read_text().split()) > len(self.run_folders())):
+            time.sleep(0.02)
         os.killpg(process.pid, signal.SIGKILL)
         process.wait()
         killed_at = len(self.run_folders())
