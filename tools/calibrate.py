@@ -480,7 +480,7 @@ class Study:
                          max(trial.intermediate_values.values(), default=math.nan))
             row += [trial.user_attrs.get("settled", "-"), f"{objective:.4f}"]
             rows.append(row)
-        write_tsv(self.args.out / "trials.tsv", self.columns(), rows)
+        sweep.write_tsv(self.args.out / "trials.tsv", self.columns(), rows)
         return rows
 
     # ------------------------------------------------------------ the trials
@@ -589,7 +589,7 @@ class Study:
         rows = [[str(t.number), *(self.point(t)[p.name] for p in self.space),
                  *(f"{t.user_attrs[x.key]['phi']:.6f}" for x in self.targets),
                  f"{t.value:.4f}"] for t in best]
-        write_tsv(self.args.out / "best.tsv", ["number", *(p.name for p in self.space),
+        sweep.write_tsv(self.args.out / "best.tsv", ["number", *(p.name for p in self.space),
                                                *(f"phi_{t.key}" for t in self.targets),
                                                "objective"], rows)
         return best
@@ -624,7 +624,7 @@ class Study:
                          str(len(seeds)), f"{worst:.4f}"])
         confirmed.sort(key=lambda e: e["objective"])
         rows.sort(key=lambda r: float(r[-1]))
-        write_tsv(self.args.out / "confirm.tsv",
+        sweep.write_tsv(self.args.out / "confirm.tsv",
                   ["number", *(p.name for p in self.space),
                    *(f"phi_{t.key}" for t in self.targets), "settled", "seeds", "objective"],
                   rows)
@@ -637,7 +637,7 @@ class Study:
         evaluator = self.optuna.importance.FanovaImportanceEvaluator(seed=0)
         importances = self.optuna.importance.get_param_importances(self.study,
                                                                    evaluator=evaluator)
-        write_tsv(self.args.out / "importances.tsv", ["parameter", "importance"],
+        sweep.write_tsv(self.args.out / "importances.tsv", ["parameter", "importance"],
                   [[name, f"{value:.4f}"] for name, value in importances.items()])
         return importances
 
@@ -737,15 +737,6 @@ def pid_alive(pid):
     except PermissionError:
         return True
     return pid > 0
-
-
-def write_tsv(path, columns, rows):
-    partial = path.with_name(f".{path.name}.{os.getpid()}")
-    with open(partial, "w", encoding="utf-8") as handle:
-        handle.write("\t".join(columns) + "\n")
-        for row in rows:
-            handle.write("\t".join(row) + "\n")
-    os.replace(partial, path)
 
 
 # ------------------------------------------------------------------ command

@@ -242,15 +242,21 @@ def write_results(path, runs, grid_names=()):
         by_key = {run_key(row, key_columns): row for row in earlier}
         by_key.update({run_key(row, key_columns): row for row in rows})
         rows = list(by_key.values())
-    # written aside and renamed: array tasks that finish together never mix their tables
+    ordered = sorted(rows, key=lambda r: tuple(canonical(r[c]) for c in grid_names)
+                     + (r["model"], r["tau_ramp"], r["seed"]))
+    write_tsv(path, columns, [[canonical(row[c]) for c in columns] for row in ordered])
+    return rows
+
+
+def write_tsv(path, columns, rows):
+    """A table of text rows, written aside and renamed: processes that finish together (array
+    tasks, workers of one study) never mix their tables."""
     partial = path.with_name(f".{path.name}.{os.getpid()}")
     with open(partial, "w", encoding="utf-8") as handle:
         handle.write("\t".join(columns) + "\n")
-        for row in sorted(rows, key=lambda r: tuple(canonical(r[c]) for c in grid_names)
-                          + (r["model"], r["tau_ramp"], r["seed"])):
-            handle.write("\t".join(canonical(row[c]) for c in columns) + "\n")
+        for row in rows:
+            handle.write("\t".join(row) + "\n")
     os.replace(partial, path)
-    return rows
 
 
 def without_slurm_options(argv):

@@ -33,13 +33,14 @@ int GranularCohesive::parse_term(LAMMPS *lmp, const std::string &label, const Co
   std::string where = label;
   if (term.model) {
     if (iarg >= narg) utils::missing_cmd_args(FLERR, label, error);
-    if (strcmp(arg[iarg], "marshall") == 0) {
+    if (strcmp(arg[iarg], term.bare_model) == 0) {
       p.twist_marshall = 1;
       p.*term.flag = TERM_COEFF;
       return iarg + 1;
     }
     if (strcmp(arg[iarg], term.model) != 0)
-      error->all(FLERR, "{} model {} is unknown: use marshall or {}", label, arg[iarg], term.model);
+      error->all(FLERR, "{} model {} is unknown: use {} or {}", label, arg[iarg], term.bare_model,
+                 term.model);
     p.twist_marshall = 0;
     where += std::string(" ") + term.model;
     iarg++;
@@ -163,7 +164,7 @@ std::string GranularCohesive::coeff_text(const ContactParam &p)
     if (term.flag && (p.*term.flag != TERM_COEFF)) continue;
     words.emplace_back(term.keyword);
     if (term.model && p.twist_marshall) {
-      words.emplace_back("marshall");
+      words.emplace_back(term.bare_model);
       continue;
     }
     if (term.model) words.emplace_back(term.model);

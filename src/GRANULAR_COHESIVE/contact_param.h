@@ -40,6 +40,7 @@ namespace GranularCohesive {
     const char *keyword;
     int ContactParam::*flag;    // nullptr: required (kn, damp)
     const char *model;          // the word before the values (twisting sds), or nullptr
+    const char *bare_model;     // the other model, without values (twisting marshall)
     int nvalues;
     std::array<CoeffValue, 3> values;
   };
@@ -47,16 +48,23 @@ namespace GranularCohesive {
   // in the order of the values of a restart file (layout 3 and later: all of
   // them, 13 numbers; layout 2 has the first 7)
   inline constexpr std::array<CoeffTerm, 6> COEFF_TERMS = {{
-      {"kn", nullptr, nullptr, 1, {{{&ContactParam::kn, "stiffness", Mixing::GEOMETRIC}}}},
-      {"damp", nullptr, nullptr, 1, {{{&ContactParam::eta_n0, "coefficient", Mixing::GEOMETRIC}}}},
+      {"kn", nullptr, nullptr, nullptr, 1, {{{&ContactParam::kn, "stiffness", Mixing::GEOMETRIC}}}},
+      {"damp",
+       nullptr,
+       nullptr,
+       nullptr,
+       1,
+       {{{&ContactParam::eta_n0, "coefficient", Mixing::GEOMETRIC}}}},
       {"cohesion",
        &ContactParam::cohesion,
+       nullptr,
        nullptr,
        2,
        {{{&ContactParam::fc, "force F_c", Mixing::GEOMETRIC},
          {&ContactParam::range, "range D", Mixing::ARITHMETIC}}}},
       {"tangential",
        &ContactParam::tangential,
+       nullptr,
        nullptr,
        3,
        {{{&ContactParam::kt, "stiffness k_t", Mixing::GEOMETRIC},
@@ -65,14 +73,16 @@ namespace GranularCohesive {
       {"rolling",
        &ContactParam::rolling,
        nullptr,
+       nullptr,
        3,
        {{{&ContactParam::k_roll, "stiffness k_r", Mixing::GEOMETRIC},
          {&ContactParam::gamma_roll, "damping g_r", Mixing::GEOMETRIC},
          {&ContactParam::mu_roll, "friction coefficient mu_r", Mixing::GEOMETRIC}}}},
-      // or "twisting marshall", no values: k_tw, g_tw and the limit from the sliding terms
+      // twisting marshall: k_tw, g_tw and the limit from the sliding terms and a
       {"twisting",
        &ContactParam::twisting,
        "sds",
+       "marshall",
        3,
        {{{&ContactParam::k_twist, "stiffness k_tw", Mixing::GEOMETRIC},
          {&ContactParam::gamma_twist, "damping g_tw", Mixing::GEOMETRIC},

@@ -4,7 +4,7 @@
    pair_style granular/rognon: Hertzian contacts with Rognon-type finite-range
    cohesion, viscoelastic (Brilliantov) damping, sliding, rolling and
    twisting friction.  The physics is in contact_law.h, the contact loop and
-   single() in pair_granular_rognon_loop.cpp; this file owns the LAMMPS
+   single() in rognon_contact_loop.cpp; this file owns the LAMMPS
    side: coefficients, neighbor lists, contact history and restarts.
 ------------------------------------------------------------------------- */
 
@@ -110,6 +110,7 @@ PairGranularRognon::PairGranularRognon(LAMMPS *lmp) :
   size_history = 0;
   layout = HistoryLayout{0, 0};
   any_rolling = any_twisting = 0;
+  coeff_rolling = coeff_twisting = false;
   friction_tallies = {0.0, 0.0, 0.0, 0.0};
   beyond_contact = 0;
   nondefault_history_transfer = 0;
@@ -255,7 +256,8 @@ void PairGranularRognon::mix_param(int i, int j)
 
 void PairGranularRognon::update_pair_flags()
 {
-  any_cohesion = any_gap_cohesion = any_tangential = any_rolling = any_twisting = 0;
+  any_cohesion = any_gap_cohesion = any_tangential = 0;
+  coeff_rolling = coeff_twisting = false;
   const int n = atom->ntypes;
   for (int i = 1; i <= n; i++) {
     for (int j = i; j <= n; j++) {
@@ -264,10 +266,13 @@ void PairGranularRognon::update_pair_flags()
       if (p.attracts()) any_cohesion = 1;
       if (p.attracts_across_gap()) any_gap_cohesion = 1;
       if (p.tangential) any_tangential = 1;
-      if (p.rolling == TERM_COEFF) any_rolling = 1;
-      if (p.twisting == TERM_COEFF) any_twisting = 1;
+      coeff_rolling |= (p.rolling == TERM_COEFF);
+      coeff_twisting |= (p.twisting == TERM_COEFF);
     }
   }
+  // the fixes add theirs in apply_friction_fixes()
+  any_rolling = coeff_rolling ? 1 : 0;
+  any_twisting = coeff_twisting ? 1 : 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -391,13 +396,6 @@ void PairGranularRognon::setup_history()
   if (any_twisting) terms |= HISTORY_TWISTING;
 
   // where the input's terms come from: pair_coeff, the fixes or both
-  bool coeff_rolling = false, coeff_twisting = false;
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++)
-      if (setflag[i][j]) {
-        coeff_rolling |= (param[i][j].rolling == TERM_COEFF);
-        coeff_twisting |= (param[i][j].twisting == TERM_COEFF);
-      }
   auto source = [](bool coeff, const char *keyword, bool fix, const char *style) {
     std::vector<std::string> from;
     if (coeff) from.push_back(fmt::format("pair_coeff {}", keyword));

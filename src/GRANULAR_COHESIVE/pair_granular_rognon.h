@@ -65,7 +65,8 @@ class PairGranularRognon : public Pair {
   double dt;
   int freeze_group_bit;
   int any_cohesion, any_gap_cohesion, any_tangential;
-  int any_rolling, any_twisting;    // the scene has the term (pair_coeff or fix)
+  int any_rolling, any_twisting;         // the scene has the term (pair_coeff or fix)
+  bool coeff_rolling, coeff_twisting;    // some pair_coeff gives the term
 
   // rolling and twisting for every type pair without them in pair_coeff,
   // evaluated here
@@ -146,7 +147,7 @@ class PairGranularRognon : public Pair {
   void setup_history();
   template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG>
   void eval(LoopScope &);
-  // one run of the contact loop over a share of the list (pair_granular_rognon_loop.cpp)
+  // one run of the contact loop over a share of the list (rognon_contact_loop.cpp)
   template <int COHESION, int SLIDING, int ROLLING, int TWISTING, int EVFLAG> class ContactLoopRun;
 
   // the contact loop specialised for the terms of the scene and evflag
