@@ -98,15 +98,16 @@ def read_table(path):
 
 
 def read_taps(path, column="phi"):
-    """(taps, time, phi) of an in.tap table, by tap number; column: phi (of the
-    mean height) or phi_bulk (of the bed's interior; tables with 4 columns).
-    A series continued from a restart file writes the taps after it again:
-    the last row counts."""
+    """(taps, time, values) of an in.tap table, by tap number; column: phi (of
+    the mean height), phi_bulk (of the bed's interior; tables with 4 or more
+    columns) or ke (per grain after the rest, in m g d; tables with 5).  A
+    series continued from a restart file writes the taps after it again: the
+    last row counts."""
     data = np.loadtxt(path, comments="#", ndmin=2)
-    names = ("tap", "time", "phi", "phi_bulk")[:data.shape[1]]
-    if data.shape[1] not in (3, 4):
-        raise ValueError(f"{path}: {data.shape[1]} columns, an in.tap table has 3 or 4 "
-                         "(tap time phi [phi_bulk])")
+    names = ("tap", "time", "phi", "phi_bulk", "ke")[:data.shape[1]]
+    if data.shape[1] not in (3, 4, 5):
+        raise ValueError(f"{path}: {data.shape[1]} columns, an in.tap table has 3 to 5 "
+                         "(tap time phi [phi_bulk [ke]])")
     if column not in names[2:]:
         raise ValueError(f"{path}: no column {column} (it has {' '.join(names)})")
     last = {int(row[0]): row for row in data}

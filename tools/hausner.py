@@ -3,7 +3,10 @@
 
 For each seed, OUT/seed<S>/ gets a bed poured under gravity by
 examples/pouring/in.pour (bed.data, log.pour) and its tapping series by
-examples/pouring/in.tap (tap.dat, log.tap*).  The bulk density of a bed is
+examples/pouring/in.tap (tap.dat, log.tap*): shaker taps of the floor (--tap
+floor) or the drops of a tap tester (--tap drop: a free fall of --drop-height
+stopped at --gamma g), each followed by a rest (--relax; with --ke-stop until
+the bed is at rest).  The bulk density of a bed is
 in.tap's phi_bulk: the grain volume in a slab from 2 d_max above the floor to
 2 d_max below the surface, over the slab's volume, so the wall and surface
 layers do not count (tap 0 is the poured bed).  Beds run --jobs at a time, each
@@ -20,10 +23,14 @@ seeds; the fit's values +- its standard errors):
   H           phi_tapped / phi_poured per bed (rho_tapped / rho_poured at one
               grain density), and phi_f / phi_poured
   Carr        100 (1 - 1/H), per bed and from the fit
+  ke_rest     the largest kinetic energy per grain (in m g d) at the end of the
+              rests of the taps measured, over the beds: a bed still moving
+              has no bulk density yet
 OUT/taps.tsv has phi_bulk(n) of every bed with the mean and its error,
 OUT/hausner.png the mean with the fit.
 
   tools/hausner.py --model 4 --seeds 1 2 3 --out hausner_m4
+  tools/hausner.py --model 4 --seeds 1 2 3 --tap drop --gamma 300 --ke-stop 1e-6 --out drop_m4
   tools/hausner.py --model 2 --seeds 1 2 3 --n 2000 --ntaps 100 --jobs 2 --out hausner_m2 \\
       --var gc_mu=0.3
 """
@@ -91,15 +98,18 @@ class Bed:
         if not self.poured():
             self.stage = "pour"
             words = ["-in", POUR, "-var", "n", self.args.n, "-var", "side", self.args.side,
-                     "-var", "seed", self.seed, "-var", "out", "bed", "-log", "log.pour"]
+                     "-var", "seed", self.seed, "-var", "ke_stop", self.args.ke_stop,
+                     "-var", "out", "bed", "-log", "log.pour"]
         else:
             self.stage = "tap"
             resume = self.newest_restart()
             if resume == 0 and self.table.exists():
                 self.table.unlink()    # no restart to continue from: start the series again
             words = ["-in", TAP, "-var", "bed", "bed.data", "-var", "out", "tap",
-                     "-var", "ntaps", self.args.ntaps, "-var", "gamma", self.args.gamma,
-                     "-var", "relax", self.args.relax, "-var", "nsave", self.args.save,
+                     "-var", "ntaps", self.args.ntaps, "-var", "tap_style", self.args.tap,
+                     "-var", "gamma", self.args.gamma, "-var", "drop_height",
+                     self.args.drop_height, "-var", "relax", self.args.relax,
+                     "-var", "ke_stop", self.args.ke_stop, "-var", "nsave", self.args.save,
                      "-var", "resume", resume, "-log", f"log.tap.{resume}"]
         command = lammps_runs.command(words + self.common_vars() + ["-screen", "none"],
                                       self.args.np, lmp=self.args.lmp)
@@ -124,6 +134,14 @@ class Bed:
     def phi_bulk(self):
         taps, _, phi = gc_analysis.read_taps(self.table, column="phi_bulk")
         return taps, phi
+
+    def ke_at_rest(self):
+        """Kinetic energy per grain (m g d) after each tap's rest; None for a table
+        written before in.tap recorded it."""
+        try:
+            return gc_analysis.read_taps(self.table, column="ke")[2]
+        except ValueError:
+            return None
 
 
 def run_ensemble(beds, jobs, every):
@@ -159,13 +177,6 @@ def run_ensemble(beds, jobs, every):
         raise failures[0]
 
 
-def mean_and_error(values):
-    values = np.asarray(values, dtype=float)
-    if len(values) < 2:
-        return float(values.mean()), math.nan
-    return float(values.mean()), float(values.std(ddof=1) / math.sqrt(len(values)))
-
-
 def analyse(beds, last):
     """The ensemble's table of phi_bulk(n) and the summary rows."""
     series = [bed.phi_bulk() for bed in beds]
@@ -186,10 +197,15 @@ def analyse(beds, last):
     def row(quantity, source, value, err):
         rows.append({"quantity": quantity, "source": source, "value": value, "error": err})
 
-    row("phi_poured", f"tap 0, {len(beds)} beds", *mean_and_error(poured))
-    row("phi_tapped", f"last {last} taps", *mean_and_error(tapped))
-    row("H", f"per bed, last {last} taps", *mean_and_error(ratio))
-    row("Carr", f"per bed, last {last} taps", *mean_and_error(100.0 * (1.0 - 1.0 / ratio)))
+    spread = gc_analysis.mean_and_error
+    row("phi_poured", f"tap 0, {len(beds)} beds", *spread(poured))
+    row("phi_tapped", f"last {last} taps", *spread(tapped))
+    row("H", f"per bed, last {last} taps", *spread(ratio))
+    row("Carr", f"per bed, last {last} taps", *spread(100.0 * (1.0 - 1.0 / ratio)))
+    energies = [bed.ke_at_rest() for bed in beds]
+    if all(ke is not None for ke in energies):
+        row("ke_rest", f"largest of tap 0 and the last {last} taps",
+            max(max(ke[0], ke[-last:].max()) for ke in energies), math.nan)
     fit = None
     try:
         sigma = error if error is not None and np.all(error > 0.0) else None
@@ -197,7 +213,7 @@ def analyse(beds, last):
     except (ValueError, RuntimeError) as failure:
         print(f"hausner: no Knight fit ({failure})")
     if fit is not None:
-        p0, p0_err = mean_and_error(poured)
+        p0, p0_err = spread(poured)
         h = fit["phi_inf"] / p0
         h_err = h * math.hypot(fit["phi_inf_err"] / fit["phi_inf"],
                                (p0_err if math.isfinite(p0_err) else 0.0) / p0)
@@ -266,8 +282,16 @@ def parse_args(argv):
     parser.add_argument("--side", type=float, default=10.0, help="box side (default 10)")
     parser.add_argument("--g", type=float, default=1e-3, help="gravity (default 1e-3)")
     parser.add_argument("--ntaps", type=int, default=30, help="taps per bed (default 30)")
-    parser.add_argument("--gamma", type=float, default=3.0, help="peak tap acceleration / g")
+    parser.add_argument("--tap", choices=("floor", "drop"), default="floor",
+                        help="floor: a shaker's cosine lift; drop: a tap tester's fall and stop")
+    parser.add_argument("--gamma", type=float, default=3.0,
+                        help="peak acceleration of the floor or the stop / g (default 3)")
+    parser.add_argument("--drop-height", type=float, default=10.0,
+                        help="--tap drop: height of the fall (default 10)")
     parser.add_argument("--relax", type=float, default=200.0, help="rest after each tap")
+    parser.add_argument("--ke-stop", type=float, default=0.0,
+                        help="rest on, in steps of --relax, until the kinetic energy per grain "
+                        "is below this many m g d (default 0: one rest)")
     parser.add_argument("--save", type=int, default=5, help="taps between restart files")
     parser.add_argument("--last", type=int, default=3, help="taps averaged for phi_tapped")
     parser.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
@@ -288,6 +312,11 @@ def parse_args(argv):
     for name in ("n", "ntaps", "save", "last", "jobs", "np"):
         if getattr(args, name) < 1:
             parser.error(f"--{name} must be >= 1, got {getattr(args, name)}")
+    for name in ("gamma", "drop_height", "relax"):
+        if not getattr(args, name) > 0.0:
+            parser.error(f"--{name.replace('_', '-')} must be positive, got {getattr(args, name)}")
+    if not args.ke_stop >= 0.0:
+        parser.error(f"--ke-stop must be zero or positive, got {args.ke_stop}")
     if args.last > args.ntaps:
         parser.error(f"--last {args.last} is more than the {args.ntaps} taps")
     if len(set(args.seeds)) != len(args.seeds):
@@ -303,6 +332,11 @@ def main(argv=None):
     settings = {"model": args.model, "n": args.n, "side": args.side, "g": args.g,
                 "ntaps": args.ntaps, "gamma": args.gamma, "relax": args.relax,
                 "var": sorted(args.var)}
+    # written when set, so that the record of an ensemble of shaker taps is what it was
+    if args.tap == "drop":
+        settings.update(tap="drop", drop_height=args.drop_height)
+    if args.ke_stop > 0.0:
+        settings["ke_stop"] = args.ke_stop
     record = args.out / "settings.txt"
     text = "\n".join(f"{key} {value}" for key, value in settings.items()) + "\n"
     if record.exists() and record.read_text() != text:

@@ -17,7 +17,8 @@ import stand_in  # noqa: E402
 import sweep  # noqa: E402
 
 # The stand-in's beds: phi_bulk(n) = 0.62 - 0.06 / (1 + 0.5 ln(1 + n / 3)) + 0.002 (seed mod 3
-# - 1), Knight's law; phi of the mean height 0.01 below.  A tapping series writes a restart
+# - 1), Knight's law; phi of the mean height 0.01 below; kinetic energy per grain after the
+# rest 1e-7 seed (tap 0 of seed 3: 1e-5, a bed poured but not settled).  A tapping series writes a restart
 # file every nsave taps and, with FAKE_FAIL_AT=K in the environment, stops with an error after
 # tap K of the bed whose seed is FAKE_FAIL_SEED.
 FAKE_LMP = """\
@@ -27,7 +28,9 @@ words = sys.argv[1:]
 var = {{words[k + 1]: words[k + 2] for k in range(len(words) - 2) if words[k] == "-var"}}
 script = pathlib.Path(words[words.index("-in") + 1]).name
 with open({calls!r}, "a") as calls:
-    calls.write(f"{{os.getcwd()}} {{script}} {{var.get('resume', '-')}}\\n")
+    settings = " ".join(var.get(name, "-") for name in ("resume", "tap_style", "gamma",
+                                                      "drop_height", "ke_stop"))
+    calls.write(f"{{os.getcwd()}} {{script}} {{settings}}\\n")
 pathlib.Path(words[words.index("-log") + 1]).write_text("stand-in\\n")
 if script == "in.pour":
     pathlib.Path(var["out"] + ".data").write_text(f"seed {{var['seed']}}\\n")
@@ -42,7 +45,8 @@ with open(table, "a" if resume > 0 else "w") as out:
         bulk = 0.62 - 0.06 / (1 + 0.5 * math.log(1 + tap / 3)) + 0.002 * (seed % 3 - 1)
         if os.environ.get("FAKE_FLAT"):
             bulk = 0.55 + 1e-5 * tap + 1e-4 * math.sin(tap + seed)
-        out.write(f"{{tap}} {{tap * 70.0}} {{bulk - 0.01:.8f}} {{bulk:.8f}}\\n")
+        ke = 1e-5 if tap == 0 and seed == 3 else 1e-7 * seed
+        out.write(f"{{tap}} {{tap * 70.0}} {{bulk - 0.01:.8f}} {{bulk:.8f}} {{ke:.4g}}\\n")
         out.flush()
         if tap > 0 and tap % nsave == 0:
             pathlib.Path(f"{{var['out']}}.restart.{{tap}}").write_text("restart\\n")
@@ -139,6 +143,30 @@ class HausnerTest(unittest.TestCase):
         per_bed = [row for row in rows if row["quantity"] == "H" and row["source"].startswith("per")]
         self.assertAlmostEqual(per_bed[0]["value"], 1.0 + 29e-5 / 0.55, delta=5e-4)
 
+    def test_drop_taps_reach_the_scripts_and_the_record(self):
+        self.hausner("--seeds", "1", "2", "3", "--tap", "drop", "--gamma", "300",
+                     "--drop-height", "20", "--ke-stop", "1e-6")
+        for line in self.calls_of("in.tap"):
+            self.assertEqual(line[3:], ["drop", "300.0", "20.0", "1e-06"], line)
+        for line in self.calls_of("in.pour"):
+            self.assertEqual(line[-1], "1e-06", line)
+        record = (self.out / "settings.txt").read_text().splitlines()
+        self.assertIn("tap drop", record)
+        self.assertIn("drop_height 20.0", record)
+        self.assertIn("ke_stop 1e-06", record)
+        # the slowest bed at rest: seed 3's pour
+        rows = self.summary()
+        self.assertAlmostEqual(rows[("ke_rest", "largest")]["value"], 1e-5)
+
+    def test_the_record_of_shaker_taps_is_unchanged(self):
+        self.hausner("--seeds", "1", "2")
+        record = (self.out / "settings.txt").read_text().splitlines()
+        self.assertEqual([line.split()[0] for line in record],
+                         ["model", "n", "side", "g", "ntaps", "gamma", "relax", "var"])
+        for line in self.calls_of("in.tap"):
+            self.assertEqual(line[3:], ["floor", "3.0", "10.0", "0.0"], line)
+        self.assertAlmostEqual(self.summary()[("ke_rest", "largest")]["value"], 2e-7)
+
     def test_other_settings_and_bad_arguments_are_refused(self):
         self.hausner("--seeds", "1", "2")
         message = self.hausner("--seeds", "1", "2", "--gamma", "2.0", expect=2)
@@ -146,7 +174,11 @@ class HausnerTest(unittest.TestCase):
         for bad, expected in ((["--var", "gc_mu"], "use NAME=VALUE"),
                               (["--ntaps", "0"], "--ntaps must be >= 1"),
                               (["--last", "40"], "more than the 30 taps"),
-                              (["--seeds", "1", "1"], "a seed twice")):
+                              (["--seeds", "1", "1"], "a seed twice"),
+                              (["--gamma", "0"], "--gamma must be positive, got 0.0"),
+                              (["--drop-height", "-1"], "--drop-height must be positive"),
+                              (["--ke-stop=-1e-6"], "--ke-stop must be zero or positive"),
+                              (["--tap", "shake"], "invalid choice: 'shake'")):
             errors = io.StringIO()
             with contextlib.redirect_stderr(errors), self.assertRaises(SystemExit):
                 hausner.parse_args(["--out", "x", "--ntaps", "30", *bad])

@@ -215,6 +215,12 @@ set_tests_properties(Example:settling_sizes_bad_np${np} PROPERTIES FAIL_REGULAR_
 add_example_test(pouring ${np} ${GC_EXAMPLES}/pouring/in.pour
   "bed: model 4 n 60 phi = 0[.][0-9].*\n(.*\n)*bed voids: f_v = 0[.][0-9]+ N_dv = [0-9]+" -var potentials ${PROJECT_SOURCE_DIR}/potentials -var n 60
   -var side 5 -var tsettle 20 -var nthermo 1000)
+# the same pour settled to a kinetic-energy criterion: runs of tsettle / 10
+# until the bed is still (here 15 of them)
+add_example_test(pouring_settled ${np} ${GC_EXAMPLES}/pouring/in.pour
+  "in.pour: ke per grain [0-9.e+-]+ m g d after [1-9][0-9]* more settling runs: settled = 1"
+  -var potentials ${PROJECT_SOURCE_DIR}/potentials -var n 60 -var side 5 -var tsettle 50
+  -var nthermo 1000 -var ke_stop 1e-6)
 # the real powder in SI units: a few grains of Ti-6Al-4V poured, settled;
 # damp restitution of the pair and the floor waits for fix pour's grains
 add_example_test(powders ${np} ${GC_EXAMPLES}/powders/in.powder
@@ -234,6 +240,19 @@ set_tests_properties(Example:tapping_np${np} PROPERTIES FIXTURES_SETUP tapped_np
 set_tests_properties(Example:tapping_resume_np${np} PROPERTIES
   FIXTURES_REQUIRED "pouring_np${np};tapped_np${np}" FIXTURES_SETUP tap_resumed_np${np})
 set_tests_properties(Example:tapping_resume_rows PROPERTIES FIXTURES_REQUIRED tap_resumed_np${np})
+# the drops of a tap tester on the same bed: each a free fall, a half-sine stop
+# and rests until the bed is still; a stop of fewer than 10 time steps and an
+# unknown tap style are errors that name the value
+add_followup_example_test(tapping_drop pouring ${np} ${GC_EXAMPLES}/pouring/in.tap
+  "tapped: drops of 10.0 stopped at 30 g [(]t_stop 7.40[0-9]*[)]\n(.*\n)*tapped: model 4 taps 3 Gamma 30 phi = 0[.][0-9]"
+  ${GC_TAP_SHORT} -var out drop -var tap_style drop -var gamma 30 -var ke_stop 1e-6)
+add_followup_example_test(tapping_drop_short pouring ${np} ${GC_EXAMPLES}/pouring/in.tap
+  "ERROR: in.tap: a stop at 1e5 g lasts 0.32[0-9]* time steps [(]fewer than 10[)]"
+  ${GC_TAP_SHORT} -var out drop_short -var tap_style drop -var gamma 1e5)
+add_followup_example_test(tapping_style_bad pouring ${np} ${GC_EXAMPLES}/pouring/in.tap
+  "ERROR: in.tap: tap_style must be floor or drop, got shake" ${GC_TAP_SHORT} -var tap_style shake)
+set_tests_properties(Example:tapping_drop_short_np${np} Example:tapping_style_bad_np${np}
+  PROPERTIES FAIL_REGULAR_EXPRESSION "")
 # a small drum (region walls) settling, then turning a twentieth of a turn
 add_example_test(drum ${np} ${GC_EXAMPLES}/drum/in.drum
   "settled in the drum: model 4 n 75 .*\n(.*\n)*drum: model 4 n 75 Fr 1e-2 turns 0.05 (dynamic angle of repose = [0-9]+[.][0-9]+ [+]- [0-9]+[.][0-9]+ deg|the bed turns with the drum)"
