@@ -23,6 +23,9 @@ seeds; the fit's values +- its standard errors):
   H           phi_tapped / phi_poured per bed (rho_tapped / rho_poured at one
               grain density), and phi_f / phi_poured
   Carr        100 (1 - 1/H), per bed and from the fit
+  (surface)   phi_poured, phi_tapped and H from in.tap's phi of the mean
+              height instead: the volume a tap tester reads at the bed's
+              surface, with the floor layers and any gap or crack in the bed
   ke_rest     the largest kinetic energy per grain (in m g d) at the end of the
               rests of the taps measured, over the beds: a bed still moving
               has no bulk density yet
@@ -135,6 +138,10 @@ class Bed:
         taps, _, phi = gc_analysis.read_taps(self.table, column="phi_bulk")
         return taps, phi
 
+    def phi_surface(self):
+        """phi of the mean height: the bed's volume read at its surface, gaps included."""
+        return gc_analysis.read_taps(self.table, column="phi")[2]
+
     def ke_at_rest(self):
         """Kinetic energy per grain (m g d) after each tap's rest; None for a table
         written before in.tap recorded it."""
@@ -202,6 +209,11 @@ def analyse(beds, last):
     row("phi_tapped", f"last {last} taps", *spread(tapped))
     row("H", f"per bed, last {last} taps", *spread(ratio))
     row("Carr", f"per bed, last {last} taps", *spread(100.0 * (1.0 - 1.0 / ratio)))
+    surface = np.array([bed.phi_surface() for bed in beds])
+    row("phi_poured", "surface, tap 0", *spread(surface[:, 0]))
+    row("phi_tapped", f"surface, last {last} taps", *spread(surface[:, -last:].mean(axis=1)))
+    row("H", f"surface, per bed, last {last} taps",
+        *spread(surface[:, -last:].mean(axis=1) / surface[:, 0]))
     energies = [bed.ke_at_rest() for bed in beds]
     if all(ke is not None for ke in energies):
         row("ke_rest", f"largest of tap 0 and the last {last} taps",

@@ -102,6 +102,11 @@ class HausnerTest(unittest.TestCase):
         self.assertAlmostEqual(rows[("H", "per")]["error"], spread, places=7)
         self.assertAlmostEqual(rows[("Carr", "per")]["value"],
                                sum(100 * (1 - 1 / r) for r in ratios) / 3, places=5)
+        # the surface's phi is the stand-in's bulk less 0.01
+        surface = sum((t - 0.01) / (p - 0.01) for t, p in zip(tapped, poured)) / 3
+        self.assertAlmostEqual(rows[("H", "surface,")]["value"], surface, places=7)
+        self.assertAlmostEqual(rows[("phi_poured", "surface,")]["value"],
+                               sum(poured) / 3 - 0.01, places=7)
         # the mean of the beds is Knight's law itself: its fit finds phi_f = 0.62
         self.assertAlmostEqual(rows[("phi_tapped", "Knight")]["value"], 0.62, delta=2e-4)
         self.assertEqual(rows[("phi_tapped", "Knight")]["source"], "Knight fit: phi_f")

@@ -253,6 +253,20 @@ add_followup_example_test(tapping_style_bad pouring ${np} ${GC_EXAMPLES}/pouring
   "ERROR: in.tap: tap_style must be floor or drop, got shake" ${GC_TAP_SHORT} -var tap_style shake)
 set_tests_properties(Example:tapping_drop_short_np${np} Example:tapping_style_bad_np${np}
   PROPERTIES FAIL_REGULAR_EXPRESSION "")
+# one drop of a lone grain far above the floor: no gravity in the fall, then
+# the stop's impulse sqrt(2 g h), then g: it must fall as in the lab
+set(GC_LONE ${CMAKE_CURRENT_BINARY_DIR}/examples/tapping_lone_np${np})
+file(MAKE_DIRECTORY ${GC_LONE})
+file(WRITE ${GC_LONE}/lone.data "one grain at rest, 500 above the floor\n\n1 atoms\n1 atom types\n"
+  "0 5 xlo xhi\n0 5 ylo yhi\n0 1000 zlo zhi\n\nAtoms # sphere\n\n1 1 1.0 1.909859317102744 2.5 2.5 500.0\n")
+add_lmp_test(Example:tapping_lone_np${np} ${GC_LONE} ${np} ${GC_EXAMPLES}/pouring/in.tap
+  "tapped: model 4 taps 1 Gamma 30" -var potentials ${PROJECT_SOURCE_DIR}/potentials
+  -var bed lone.data -var out lone -var ntaps 1 -var relax 20 -var tap_style drop -var gamma 30
+  -var drop_height 10)
+add_test(NAME Example:tapping_lone_speed COMMAND ${GC_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_drop_tap.py ${GC_LONE}/lone.dat 1e-3)
+set_tests_properties(Example:tapping_lone_np${np} PROPERTIES FIXTURES_SETUP tapping_lone)
+set_tests_properties(Example:tapping_lone_speed PROPERTIES FIXTURES_REQUIRED tapping_lone)
 # a small drum (region walls) settling, then turning a twentieth of a turn
 add_example_test(drum ${np} ${GC_EXAMPLES}/drum/in.drum
   "settled in the drum: model 4 n 75 .*\n(.*\n)*drum: model 4 n 75 Fr 1e-2 turns 0.05 (dynamic angle of repose = [0-9]+[.][0-9]+ [+]- [0-9]+[.][0-9]+ deg|the bed turns with the drum)"
