@@ -23,6 +23,10 @@
       a long hold (the paper's "still increasing logarithmically slowly at
       t = 10 tau_ramp"): phi at t = 1, 2, 10, 100, 1000 tau_ramp and the
       rise per decade of t over each decade after the ramp.
+  tools/plots.py hausner 0=ens_fc0 300=ens_fc0.3 [...] [--out DIR]
+      hausner_bo.png and hausner_bo.tsv: the Hausner ratio (bulk and surface)
+      and the poured and tapped packing fractions against the Bond number,
+      one tools/hausner.py ensemble per BOND=FOLDER (their hausner.tsv).
 """
 
 import argparse
@@ -299,6 +303,65 @@ def plot_hold(paths, out):
     write_report(lines, out / "hold.tsv")
 
 
+HAUSNER_COLUMNS = (("phi_poured", "tap"), ("phi_tapped", "last"), ("H", "per"),
+                   ("phi_poured", "surface,"), ("phi_tapped", "surface,"), ("H", "surface,"))
+
+
+def hausner_summary(folder):
+    """{(quantity, first word of its source): (value, error)} of one ensemble's hausner.tsv."""
+    rows = sweep.read_rows(folder / "hausner.tsv")
+    summary = {(row["quantity"], str(row["source"]).split()[0]): (row["value"], row["error"])
+               for row in rows}
+    missing = [key for key in HAUSNER_COLUMNS if key not in summary]
+    if missing:
+        raise SystemExit(f"plots: {folder}/hausner.tsv has no {missing[0][0]} "
+                         f"({missing[0][1]} ...) row: run tools/hausner.py on it again")
+    return summary
+
+
+def plot_hausner(pairs, out):
+    """H and the packing fractions against the Bond number; Bo 0 at the left edge."""
+    ensembles = sorted((bond, hausner_summary(folder)) for bond, folder in pairs)
+    lines = ["Bo	" + "	".join(f"{q}_{s.rstrip(',')}	{q}_{s.rstrip(',')}_se"
+                                  for q, s in HAUSNER_COLUMNS)]
+    for bond, summary in ensembles:
+        lines.append(f"{bond:g}	" + "	".join(f"{summary[key][0]:.5f}	{summary[key][1]:.5f}"
+                                                for key in HAUSNER_COLUMNS))
+    positive = [bond for bond, _ in ensembles if bond > 0]
+    left = min(positive) / 10.0 if positive else 1.0
+    x = np.array([bond if bond > 0 else left for bond, _ in ensembles])
+    figure, (ratio, packing) = plt.subplots(1, 2, figsize=(10, 4.2))
+    for axis, keys in ((ratio, (("H", "per", "bulk"), ("H", "surface,", "surface"))),
+                       (packing, (("phi_poured", "tap", "poured, bulk"),
+                                  ("phi_tapped", "last", "tapped, bulk"),
+                                  ("phi_poured", "surface,", "poured, surface"),
+                                  ("phi_tapped", "surface,", "tapped, surface")))):
+        for quantity, source, label in keys:
+            values = np.array([summary[(quantity, source)] for _, summary in ensembles])
+            axis.errorbar(x, values[:, 0], yerr=values[:, 1], fmt="o-", ms=4, capsize=2,
+                          label=label)
+        axis.set_xscale("log")
+        axis.set_xlabel(f"Bo = F_c / (m g)   (Bo 0 at {left:g})")
+        axis.legend(fontsize="small")
+    ratio.set_ylabel("Hausner ratio")
+    packing.set_ylabel("packing fraction")
+    figure.tight_layout()
+    figure.savefig(out / "hausner_bo.png", dpi=110)
+    plt.close(figure)
+    write_report(lines, out / "hausner_bo.tsv")
+
+
+def bond_and_folder(word):
+    bond, equals, folder = word.partition("=")
+    try:
+        value = float(bond)
+    except ValueError:
+        value = -1.0
+    if not equals or not folder or not value >= 0.0:
+        raise argparse.ArgumentTypeError(f"{word}: use BOND=FOLDER with BOND >= 0")
+    return value, pathlib.Path(folder)
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -321,6 +384,10 @@ def main(argv=None):
     holding = commands.add_parser("hold", help="phi against log t through a long hold")
     holding.add_argument("tables", type=pathlib.Path, nargs="+")
     holding.add_argument("--out", type=pathlib.Path, default=pathlib.Path("."))
+    ensembles = commands.add_parser("hausner", help="H against the Bond number of "
+                                    "tools/hausner.py ensembles")
+    ensembles.add_argument("ensembles", type=bond_and_folder, nargs="+", metavar="BOND=FOLDER")
+    ensembles.add_argument("--out", type=pathlib.Path, default=pathlib.Path("."))
     args = parser.parse_args(argv)
     if args.command == "run":
         args.out.mkdir(parents=True, exist_ok=True)
@@ -340,6 +407,10 @@ def main(argv=None):
         args.out.mkdir(parents=True, exist_ok=True)
         plot_taps(args.tables, args.out)
         written = ["taps.png", "taps_fit.txt"]
+    elif args.command == "hausner":
+        args.out.mkdir(parents=True, exist_ok=True)
+        plot_hausner(args.ensembles, args.out)
+        written = ["hausner_bo.png", "hausner_bo.tsv"]
     elif args.command == "hold":
         args.out.mkdir(parents=True, exist_ok=True)
         plot_hold(args.tables, args.out)

@@ -13,6 +13,7 @@ import unittest
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import hausner  # noqa: E402
+import plots  # noqa: E402
 import stand_in  # noqa: E402
 import sweep  # noqa: E402
 
@@ -171,6 +172,27 @@ class HausnerTest(unittest.TestCase):
         for line in self.calls_of("in.tap"):
             self.assertEqual(line[3:], ["floor", "3.0", "10.0", "0.0"], line)
         self.assertAlmostEqual(self.summary()[("ke_rest", "largest")]["value"], 2e-7)
+
+    def test_ensembles_side_by_side_against_the_bond_number(self):
+        self.hausner("--seeds", "1", "2", "3")
+        rows = self.summary()
+        figures = self.path / "figures"
+        with contextlib.redirect_stdout(io.StringIO()):
+            self.assertEqual(plots.main(["hausner", f"300={self.out}", f"0={self.out}",
+                                         "--out", str(figures)]), 0)
+        table = sweep.read_rows(figures / "hausner_bo.tsv")
+        self.assertEqual([row["Bo"] for row in table], [0, 300])
+        for row in table:
+            self.assertAlmostEqual(row["H_per"], rows[("H", "per")]["value"], places=5)
+            self.assertAlmostEqual(row["H_surface"], rows[("H", "surface,")]["value"], places=5)
+            self.assertAlmostEqual(row["phi_poured_tap_se"], rows[("phi_poured", "tap")]["error"],
+                                   places=5)
+        self.assertGreater((figures / "hausner_bo.png").stat().st_size, 5000)
+        for bad in ("x=" + str(self.out), str(self.out)):
+            with contextlib.redirect_stderr(io.StringIO()) as errors, \
+                    self.assertRaises(SystemExit):
+                plots.main(["hausner", bad])
+            self.assertIn("use BOND=FOLDER", errors.getvalue())
 
     def test_other_settings_and_bad_arguments_are_refused(self):
         self.hausner("--seeds", "1", "2")
