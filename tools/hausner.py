@@ -12,7 +12,8 @@ in.tap's phi_bulk: the grain volume in a slab from 2 d_max above the floor to
 layers do not count (tap 0 is the poured bed).  Beds run --jobs at a time, each
 on --np ranks; a finished pour or tapping series is not run again, and a
 series stopped part way continues from its newest restart file (one every
---save taps), so the same command resumes an interrupted ensemble.
+--save taps), so the same command resumes an interrupted ensemble; with a
+larger --ntaps it taps the beds on from their last restart file.
 
 Knight's law (Nan and Hoy's Eq. 1 with A < 0), phi(n) = phi_f + A / (1 + B
 ln(1 + n / tau)), is fitted to the ensemble mean phi_bulk(n) weighted by its
@@ -352,9 +353,14 @@ def main(argv=None):
     record = args.out / "settings.txt"
     text = "\n".join(f"{key} {value}" for key, value in settings.items()) + "\n"
     if record.exists() and record.read_text() != text:
-        print(f"hausner: {args.out} holds beds of other settings ({record}); use another --out",
-              file=sys.stderr)
-        return 2
+        # more taps continue the series from their newest restart files
+        old = dict(line.partition(" ")[::2] for line in record.read_text().splitlines())
+        tapped_before = int(old.pop("ntaps", "0"))
+        now = {key: str(value) for key, value in settings.items() if key != "ntaps"}
+        if old != now or tapped_before > args.ntaps:
+            print(f"hausner: {args.out} holds beds of other settings ({record}); use another "
+                  "--out (only --ntaps may grow)", file=sys.stderr)
+            return 2
     record.write_text(text)
     try:
         run_ensemble(beds, args.jobs, args.every)

@@ -194,6 +194,20 @@ class HausnerTest(unittest.TestCase):
                 plots.main(["hausner", bad])
             self.assertIn("use BOND=FOLDER", errors.getvalue())
 
+    def test_more_taps_continue_the_series(self):
+        self.hausner("--seeds", "1", "2")
+        self.hausner("--seeds", "1", "2", "--ntaps", "40")
+        # each series went on from its restart file of tap 30; nothing was poured again
+        self.assertEqual([line[2] for line in self.calls_of("in.tap")], ["0", "0", "30", "30"])
+        self.assertEqual(len(self.calls_of("in.pour")), 2)
+        table = sweep.read_rows(self.out / "taps.tsv")
+        self.assertEqual([row["tap"] for row in table], list(range(41)))
+        self.assertAlmostEqual(table[35]["seed1"], law(35, 1), places=7)
+        self.assertIn("ntaps 40", (self.out / "settings.txt").read_text())
+        # fewer taps than the beds have are refused
+        self.assertIn("only --ntaps may grow",
+                      self.hausner("--seeds", "1", "2", "--ntaps", "35", expect=2))
+
     def test_other_settings_and_bad_arguments_are_refused(self):
         self.hausner("--seeds", "1", "2")
         message = self.hausner("--seeds", "1", "2", "--gamma", "2.0", expect=2)
