@@ -27,6 +27,8 @@ seeds; the fit's values +- its standard errors):
   (surface)   phi_poured, phi_tapped and H from in.tap's phi of the mean
               height instead: the volume a tap tester reads at the bed's
               surface, with the floor layers and any gap or crack in the bed
+  rise_per_decade  the slope of phi_bulk against log10(taps) over the last
+              decade of taps, per bed: how fast the beds still compact
   ke_rest     the largest kinetic energy per grain (in m g d) at the end of the
               rests of the taps measured, over the beds: a bed still moving
               has no bulk density yet
@@ -215,6 +217,12 @@ def analyse(beds, last):
     row("phi_tapped", f"surface, last {last} taps", *spread(surface[:, -last:].mean(axis=1)))
     row("H", f"surface, per bed, last {last} taps",
         *spread(surface[:, -last:].mean(axis=1) / surface[:, 0]))
+    # how fast the beds still compact: a far-from-saturated series has no phi_f, but a rate
+    late = taps >= max(1.0, taps[-1] / 10.0)
+    if late.sum() >= 3:
+        slopes = [np.polyfit(np.log10(taps[late]), series_k[late], 1)[0] for series_k in phi]
+        row("rise_per_decade", f"phi_bulk per decade of taps, taps {taps[late][0]:.0f}-"
+            f"{taps[-1]:.0f}, per bed", *spread(slopes))
     energies = [bed.ke_at_rest() for bed in beds]
     if all(ke is not None for ke in energies):
         row("ke_rest", f"largest of tap 0 and the last {last} taps",

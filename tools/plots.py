@@ -304,7 +304,8 @@ def plot_hold(paths, out):
 
 
 HAUSNER_COLUMNS = (("phi_poured", "tap"), ("phi_tapped", "last"), ("H", "per"),
-                   ("phi_poured", "surface,"), ("phi_tapped", "surface,"), ("H", "surface,"))
+                   ("phi_poured", "surface,"), ("phi_tapped", "surface,"), ("H", "surface,"),
+                   ("rise_per_decade", "phi_bulk"))
 
 
 def hausner_summary(folder):

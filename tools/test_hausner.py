@@ -11,6 +11,8 @@ import sys
 import tempfile
 import unittest
 
+import numpy as np
+
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import hausner  # noqa: E402
 import plots  # noqa: E402
@@ -103,6 +105,12 @@ class HausnerTest(unittest.TestCase):
         self.assertAlmostEqual(rows[("H", "per")]["error"], spread, places=7)
         self.assertAlmostEqual(rows[("Carr", "per")]["value"],
                                sum(100 * (1 - 1 / r) for r in ratios) / 3, places=5)
+        # the compaction rate over the last decade of taps (3-30), per bed
+        late = np.arange(3, 31)
+        slopes = [np.polyfit(np.log10(late), [law(n, s) for n in late], 1)[0] for s in (1, 2, 3)]
+        self.assertAlmostEqual(rows[("rise_per_decade", "phi_bulk")]["value"],
+                               sum(slopes) / 3, places=6)
+        self.assertGreater(rows[("rise_per_decade", "phi_bulk")]["value"], 0.01)
         # the surface's phi is the stand-in's bulk less 0.01
         surface = sum((t - 0.01) / (p - 0.01) for t, p in zip(tapped, poured)) / 3
         self.assertAlmostEqual(rows[("H", "surface,")]["value"], surface, places=7)
@@ -187,6 +195,8 @@ class HausnerTest(unittest.TestCase):
             self.assertAlmostEqual(row["H_surface"], rows[("H", "surface,")]["value"], places=5)
             self.assertAlmostEqual(row["phi_poured_tap_se"], rows[("phi_poured", "tap")]["error"],
                                    places=5)
+            self.assertAlmostEqual(row["rise_per_decade_phi_bulk"],
+                                   rows[("rise_per_decade", "phi_bulk")]["value"], places=5)
         self.assertGreater((figures / "hausner_bo.png").stat().st_size, 5000)
         for bad in ("x=" + str(self.out), str(self.out)):
             with contextlib.redirect_stderr(io.StringIO()) as errors, \
