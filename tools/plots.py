@@ -342,7 +342,8 @@ def plot_hausner(pairs, out):
             axis.errorbar(x, values[:, 0], yerr=values[:, 1], fmt="o-", ms=4, capsize=2,
                           label=label)
         axis.set_xscale("log")
-        axis.set_xlabel(f"Bo = F_c / (m g)   (Bo 0 at {left:g})")
+        zero = f"   (Bo 0 at {left:g})" if len(positive) < len(ensembles) else ""
+        axis.set_xlabel(f"Bo = F_c / (m g){zero}")
         axis.legend(fontsize="small")
     ratio.set_ylabel("Hausner ratio")
     packing.set_ylabel("packing fraction")
