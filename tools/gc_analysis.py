@@ -97,22 +97,29 @@ def read_table(path):
     return Table(meta, {name: data[:, k] for k, name in enumerate(COLUMNS)}, pathlib.Path(path))
 
 
-def read_taps(path, column="phi"):
-    """(taps, time, values) of an in.tap table, by tap number; column: phi (of
-    the mean height), phi_bulk (of the bed's interior; tables with 4 or more
-    columns) or ke (per grain after the rest, in m g d; tables with 5).  A
-    series continued from a restart file writes the taps after it again: the
-    last row counts."""
+def read_tap_columns(path):
+    """The columns of an in.tap table by name, one row per tap in tap order:
+    tap, time, phi (of the mean height), then, where the table has them,
+    phi_bulk (of the bed's interior) and ke (per grain after the rest, in
+    m g d).  A series continued from a restart file writes the taps after it
+    again: the last row counts."""
     data = np.loadtxt(path, comments="#", ndmin=2)
-    names = ("tap", "time", "phi", "phi_bulk", "ke")[:data.shape[1]]
     if data.shape[1] not in (3, 4, 5):
         raise ValueError(f"{path}: {data.shape[1]} columns, an in.tap table has 3 to 5 "
                          "(tap time phi [phi_bulk [ke]])")
-    if column not in names[2:]:
-        raise ValueError(f"{path}: no column {column} (it has {' '.join(names)})")
     last = {int(row[0]): row for row in data}
     rows = np.array([last[tap] for tap in sorted(last)])
-    return rows[:, 0], rows[:, 1], rows[:, names.index(column)]
+    names = ("tap", "time", "phi", "phi_bulk", "ke")[:data.shape[1]]
+    return {name: rows[:, k] for k, name in enumerate(names)}
+
+
+def read_taps(path, column="phi"):
+    """(taps, time, values) of one column of an in.tap table (read_tap_columns):
+    phi, phi_bulk or ke."""
+    columns = read_tap_columns(path)
+    if column not in ("phi", "phi_bulk", "ke") or column not in columns:
+        raise ValueError(f"{path}: no column {column} (it has {' '.join(columns)})")
+    return columns["tap"], columns["time"], columns[column]
 
 
 def read_grid(path):

@@ -80,7 +80,7 @@ class Bed:
         """Taps of the table, 0 (the poured bed) included, each counted once."""
         if not self.table.exists() or not self.table.read_text().strip():
             return 0
-        return len(gc_analysis.read_taps(self.table)[0])
+        return len(gc_analysis.read_tap_columns(self.table)["tap"])
 
     def tapped(self):
         return self.taps_done() == self.args.ntaps + 1
@@ -137,21 +137,14 @@ class Bed:
             raise RuntimeError(f"{self.folder}: the tapping series has {self.taps_done() - 1} "
                                f"of {self.args.ntaps} taps: see its log")
 
-    def phi_bulk(self):
-        taps, _, phi = gc_analysis.read_taps(self.table, column="phi_bulk")
-        return taps, phi
-
-    def phi_surface(self):
-        """phi of the mean height: the bed's volume read at its surface, gaps included."""
-        return gc_analysis.read_taps(self.table, column="phi")[2]
-
-    def ke_at_rest(self):
-        """Kinetic energy per grain (m g d) after each tap's rest; None for a table
-        written before in.tap recorded it."""
-        try:
-            return gc_analysis.read_taps(self.table, column="ke")[2]
-        except ValueError:
-            return None
+    def series(self):
+        """The tapping series read once: tap, phi_bulk, phi of the mean height (the bed's
+        volume read at its surface, gaps included) and, in tables written since in.tap
+        records it, ke per grain (m g d) after each tap's rest."""
+        columns = gc_analysis.read_tap_columns(self.table)
+        if "phi_bulk" not in columns:
+            raise ValueError(f"{self.table}: no column phi_bulk (it has {' '.join(columns)})")
+        return columns
 
 
 def run_ensemble(beds, jobs, every):
@@ -189,11 +182,11 @@ def run_ensemble(beds, jobs, every):
 
 def analyse(beds, last):
     """The ensemble's table of phi_bulk(n) and the summary rows."""
-    series = [bed.phi_bulk() for bed in beds]
-    taps = series[0][0]
-    if any(len(s[0]) != len(taps) or np.any(s[0] != taps) for s in series):
+    series = [bed.series() for bed in beds]
+    taps = series[0]["tap"]
+    if any(len(s["tap"]) != len(taps) or np.any(s["tap"] != taps) for s in series):
         raise ValueError("the beds' tapping series have different taps")
-    phi = np.array([s[1] for s in series])
+    phi = np.array([s["phi_bulk"] for s in series])
     if np.any(phi <= 0.0):
         raise ValueError("a bed has phi_bulk 0: it is thinner than its slab (4 d_max and a "
                          "layer); pour more grains (--n) or use a narrower box (--side)")
@@ -212,7 +205,7 @@ def analyse(beds, last):
     row("phi_tapped", f"last {last} taps", *spread(tapped))
     row("H", f"per bed, last {last} taps", *spread(ratio))
     row("Carr", f"per bed, last {last} taps", *spread(100.0 * (1.0 - 1.0 / ratio)))
-    surface = np.array([bed.phi_surface() for bed in beds])
+    surface = np.array([s["phi"] for s in series])
     row("phi_poured", "surface, tap 0", *spread(surface[:, 0]))
     row("phi_tapped", f"surface, last {last} taps", *spread(surface[:, -last:].mean(axis=1)))
     row("H", f"surface, per bed, last {last} taps",
@@ -223,10 +216,9 @@ def analyse(beds, last):
         slopes = [np.polyfit(np.log10(taps[late]), series_k[late], 1)[0] for series_k in phi]
         row("rise_per_decade", f"phi_bulk per decade of taps, taps {taps[late][0]:.0f}-"
             f"{taps[-1]:.0f}, per bed", *spread(slopes))
-    energies = [bed.ke_at_rest() for bed in beds]
-    if all(ke is not None for ke in energies):
+    if all("ke" in s for s in series):
         row("ke_rest", f"largest of tap 0 and the last {last} taps",
-            max(max(ke[0], ke[-last:].max()) for ke in energies), math.nan)
+            max(max(s["ke"][0], s["ke"][-last:].max()) for s in series), math.nan)
     fit = None
     try:
         sigma = error if error is not None and np.all(error > 0.0) else None
