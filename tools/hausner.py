@@ -231,7 +231,8 @@ def analyse(beds, last):
         h_err = h * math.hypot(fit["phi_inf_err"] / fit["phi_inf"],
                                (p0_err if math.isfinite(p0_err) else 0.0) / p0)
         # a series far from saturation leaves phi_f free (at its bound, or with an error
-        # larger than the rise so far)
+        # larger than the rise so far); one that jumps in the first tap and then only
+        # fluctuates leaves Knight's time scale free (not known to a decade)
         rise = abs(mean[-1] - mean[0])
         label = "Knight fit"
         if fit["phi_inf"] >= 0.999 or not fit["phi_inf_err"] < max(rise, 1e-3):
@@ -239,6 +240,11 @@ def analyse(beds, last):
             print(f"hausner: the taps leave Knight's phi_f undetermined ({fit['phi_inf']:.4f} +- "
                   f"{fit['phi_inf_err']:.2g}, the beds moved by {rise:.4f}): tap more (--ntaps) "
                   "or harder (--gamma); H of the last taps stands")
+        elif not fit["log10_tau_slow_err"] < 1.0:
+            label = "Knight fit, undetermined"
+            print(f"hausner: the taps leave Knight's tau_slow undetermined ({fit['tau_slow']:.3g}, "
+                  f"log10 +- {fit['log10_tau_slow_err']:.2g}): the beds changed within the first "
+                  "taps and then only fluctuate; H of the last taps stands")
         row("phi_tapped", f"{label}: phi_f", fit["phi_inf"], fit["phi_inf_err"])
         row("H", f"{label}: phi_f / phi_poured", h, h_err)
         row("Carr", label, 100.0 * (1.0 - 1.0 / h), 100.0 * h_err / h**2)

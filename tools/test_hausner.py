@@ -48,6 +48,8 @@ with open(table, "a" if resume > 0 else "w") as out:
         bulk = 0.62 - 0.06 / (1 + 0.5 * math.log(1 + tap / 3)) + 0.002 * (seed % 3 - 1)
         if os.environ.get("FAKE_FLAT"):
             bulk = 0.55 + 1e-5 * tap + 1e-4 * math.sin(tap + seed)
+        if os.environ.get("FAKE_STEP") and tap > 0:
+            bulk = 0.614 + 3e-3 * math.sin(7 * tap + seed)
         ke = 1e-5 if tap == 0 and seed == 3 else 1e-7 * seed
         out.write(f"{{tap}} {{tap * 70.0}} {{bulk - 0.01:.8f}} {{bulk:.8f}} {{ke:.4g}}\\n")
         out.flush()
@@ -69,12 +71,12 @@ class HausnerTest(unittest.TestCase):
         self.calls = self.path / "calls"
         self.fake = stand_in.write(self.path, FAKE_LMP, calls=str(self.calls))
         self.out = self.path / "ensemble"
-        for name in ("FAKE_FAIL_AT", "FAKE_FAIL_SEED", "FAKE_FLAT"):
+        for name in ("FAKE_FAIL_AT", "FAKE_FAIL_SEED", "FAKE_FLAT", "FAKE_STEP"):
             os.environ.pop(name, None)
 
     def tearDown(self):
         self.folder.cleanup()
-        for name in ("FAKE_FAIL_AT", "FAKE_FAIL_SEED", "FAKE_FLAT"):
+        for name in ("FAKE_FAIL_AT", "FAKE_FAIL_SEED", "FAKE_FLAT", "FAKE_STEP"):
             os.environ.pop(name, None)
 
     def hausner(self, *extra, expect=0):
@@ -156,6 +158,16 @@ class HausnerTest(unittest.TestCase):
         # the ratio of the last taps stands
         per_bed = [row for row in rows if row["quantity"] == "H" and row["source"].startswith("per")]
         self.assertAlmostEqual(per_bed[0]["value"], 1.0 + 29e-5 / 0.55, delta=5e-4)
+
+    def test_a_series_that_jumps_in_the_first_tap_leaves_the_time_scale_undetermined(self):
+        os.environ["FAKE_STEP"] = "1"
+        message = self.hausner("--seeds", "1", "2", "3")
+        self.assertIn("tau_slow undetermined", message)
+        rows = sweep.read_rows(self.out / "hausner.tsv")
+        fitted = [row for row in rows if row["source"].startswith("Knight")]
+        self.assertTrue(fitted and all("undetermined" in row["source"] for row in fitted))
+        per_bed = [row for row in rows if row["quantity"] == "H" and row["source"].startswith("per")]
+        self.assertAlmostEqual(per_bed[0]["value"], 0.614 / 0.56, delta=5e-3)
 
     def test_drop_taps_reach_the_scripts_and_the_record(self):
         self.hausner("--seeds", "1", "2", "3", "--tap", "drop", "--gamma", "300",
