@@ -201,6 +201,17 @@ add_example_test(settling_drag ${np} ${GC_EXAMPLES}/settling/in.settle
 add_example_test(settling_drag_bad ${np} ${GC_EXAMPLES}/settling/in.settle
   "in.settle: grain_drag must be zero or positive, got -1" ${GC_SETTLE_SHORT} -var grain_drag -1)
 set_tests_properties(Example:settling_drag_bad_np${np} PROPERTIES FAIL_REGULAR_EXPRESSION "")
+# the quasi-static compression in place of the ramp: steps of 5% in phi, each
+# relaxed to rest (at most 2000 steps), until the pressure at rest is within
+# P_targ x (1, 1.5), then the hold
+# from time tau_ramp; an unknown protocol is an error that names it
+add_example_test(settling_steps ${np} ${GC_EXAMPLES}/settling/in.settle
+  "in.settle: compressed in [0-9]+ steps to phi 0[.][5-7][0-9]* at P 0[.]001[0-4][0-9]*, at rest [^\n]*the hold starts at time 30\n(.*\n)*settled: model 2 n 300 tau_ramp 30 phi = 0[.][5-7]"
+  ${GC_SETTLE_SHORT} -var model 2 -var compress steps -var qs_step 0.05 -var grain_drag 1
+  -var qs_relax 2000)
+add_example_test(settling_steps_bad ${np} ${GC_EXAMPLES}/settling/in.settle
+  "ERROR: in.settle: compress must be ramp or steps, got slow" ${GC_SETTLE_SHORT} -var compress slow)
+set_tests_properties(Example:settling_steps_bad_np${np} PROPERTIES FAIL_REGULAR_EXPRESSION "")
 # a size distribution (fix pour's words): each class's count, then settled;
 # a class with a negative diameter is an error that names it
 add_example_test(settling_sizes ${np} ${GC_EXAMPLES}/settling/in.settle
