@@ -232,6 +232,21 @@ add_example_test(pouring_settled ${np} ${GC_EXAMPLES}/pouring/in.pour
   "in.pour: ke per grain [0-9.e+-]+ m g d after [1-9][0-9]* more settling runs: settled = 1"
   -var potentials ${PROJECT_SOURCE_DIR}/potentials -var n 60 -var side 5 -var tsettle 50
   -var nthermo 1000 -var ke_stop 1e-6)
+# the same pour through air: a drag on every grain, so that after fix pour's
+# insertion (at free-fall speed) no grain falls faster than its terminal speed
+# (check_air_drag.py); a negative drag is an error that names it
+add_example_test(pouring_air ${np} ${GC_EXAMPLES}/pouring/in.pour
+  "bed: model 4 n 60 phi = 0[.][0-9]" -var potentials ${PROJECT_SOURCE_DIR}/potentials -var n 60
+  -var side 5 -var tsettle 20 -var nthermo 200 -var g 1e-2 -var air_drag 0.1)
+add_test(NAME Example:pouring_air_speed COMMAND ${GC_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_air_drag.py
+  ${CMAKE_CURRENT_BINARY_DIR}/examples/pouring_air_np${np}/pour.dat 1e-2 0.1 1.4)
+set_tests_properties(Example:pouring_air_np${np} PROPERTIES FIXTURES_SETUP pouring_air)
+set_tests_properties(Example:pouring_air_speed PROPERTIES FIXTURES_REQUIRED pouring_air)
+add_example_test(pouring_air_bad ${np} ${GC_EXAMPLES}/pouring/in.pour
+  "ERROR: in.pour: air_drag must be zero or positive, got -0.1"
+  -var potentials ${PROJECT_SOURCE_DIR}/potentials -var n 60 -var side 5 -var air_drag -0.1)
+set_tests_properties(Example:pouring_air_bad_np${np} PROPERTIES FAIL_REGULAR_EXPRESSION "")
 # the real powder in SI units: a few grains of Ti-6Al-4V poured, settled;
 # damp restitution of the pair and the floor waits for fix pour's grains
 add_example_test(powders ${np} ${GC_EXAMPLES}/powders/in.powder
