@@ -148,26 +148,25 @@ class HausnerTest(unittest.TestCase):
         self.hausner("--seeds", "1", "2", "3")
         self.assertEqual(len(self.calls_of("in.tap")), 4)
 
-    def test_a_series_far_from_saturation_leaves_the_fit_undetermined(self):
-        os.environ["FAKE_FLAT"] = "1"
+    def undetermined_fit(self, fake, message_part):
+        """Runs the stand-in's beds of law `fake`; the fit must be called undetermined for
+        message_part; returns H per bed from the last taps (which stands)."""
+        os.environ[fake] = "1"
         message = self.hausner("--seeds", "1", "2", "3")
-        self.assertIn("undetermined", message)
+        self.assertIn(message_part, message)
         rows = sweep.read_rows(self.out / "hausner.tsv")
         fitted = [row for row in rows if row["source"].startswith("Knight")]
         self.assertTrue(fitted and all("undetermined" in row["source"] for row in fitted))
-        # the ratio of the last taps stands
         per_bed = [row for row in rows if row["quantity"] == "H" and row["source"].startswith("per")]
-        self.assertAlmostEqual(per_bed[0]["value"], 1.0 + 29e-5 / 0.55, delta=5e-4)
+        return per_bed[0]["value"]
+
+    def test_a_series_far_from_saturation_leaves_the_fit_undetermined(self):
+        h = self.undetermined_fit("FAKE_FLAT", "phi_f undetermined")
+        self.assertAlmostEqual(h, 1.0 + 29e-5 / 0.55, delta=5e-4)
 
     def test_a_series_that_jumps_in_the_first_tap_leaves_the_time_scale_undetermined(self):
-        os.environ["FAKE_STEP"] = "1"
-        message = self.hausner("--seeds", "1", "2", "3")
-        self.assertIn("tau_slow undetermined", message)
-        rows = sweep.read_rows(self.out / "hausner.tsv")
-        fitted = [row for row in rows if row["source"].startswith("Knight")]
-        self.assertTrue(fitted and all("undetermined" in row["source"] for row in fitted))
-        per_bed = [row for row in rows if row["quantity"] == "H" and row["source"].startswith("per")]
-        self.assertAlmostEqual(per_bed[0]["value"], 0.614 / 0.56, delta=5e-3)
+        h = self.undetermined_fit("FAKE_STEP", "tau_slow undetermined")
+        self.assertAlmostEqual(h, 0.614 / 0.56, delta=5e-3)
 
     def test_drop_taps_reach_the_scripts_and_the_record(self):
         self.hausner("--seeds", "1", "2", "3", "--tap", "drop", "--gamma", "300",
