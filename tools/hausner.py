@@ -277,12 +277,15 @@ def write_outputs(out, columns, rows, fit):
     taps = np.maximum(columns["tap"], 0.5)
     for name in names[3:]:
         axis.plot(taps, columns[name], "-", lw=0.7, color="0.7")
-    axis.errorbar(taps, columns["phi_bulk_mean"], yerr=columns["phi_bulk_se"], fmt="o", ms=3,
-                  label="mean of the beds")
+    # the standard error as a band: a bar per tap hides the fit once there are hundreds
+    mean, error = columns["phi_bulk_mean"], columns["phi_bulk_se"]
+    axis.plot(taps, mean, "o", ms=2, color="C0", label="mean of the beds")
+    axis.fill_between(taps, mean - error, mean + error, color="C0", alpha=0.3, lw=0,
+                      label="standard error")
     if fit is not None:
         n = np.geomspace(0.5, taps.max(), 200)
         axis.plot(n, gc_analysis.settling_law(n, fit["phi_inf"], fit["A"], fit["B"],
-                                              fit["tau_slow"]), "-", color="k", lw=1,
+                                              fit["tau_slow"]), "-", color="k", lw=1, zorder=3,
                   label=f"Knight: phi_f = {fit['phi_inf']:.4f}")
     axis.set_xscale("log")
     axis.set_xlabel("taps (0 plotted at 0.5)")
