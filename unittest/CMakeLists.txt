@@ -209,6 +209,16 @@ add_example_test(settling_steps ${np} ${GC_EXAMPLES}/settling/in.settle
   "in.settle: compressed in [0-9]+ steps to phi 0[.][5-7][0-9]* at P 0[.]001[0-4][0-9]*, at rest [^\n]*the hold starts at time 30\n(.*\n)*settled: model 2 n 300 tau_ramp 30 phi = 0[.][5-7]"
   ${GC_SETTLE_SHORT} -var model 2 -var compress steps -var qs_step 0.05 -var grain_drag 1
   -var qs_relax 2000)
+# its hold writes restart files; a second run continues from the first
+add_example_test(settling_steps_restart ${np} ${GC_EXAMPLES}/settling/in.settle
+  "the hold starts at time 30\n(.*\n)*settled: model 2 n 300 tau_ramp 30 phi = 0[.][5-7]"
+  ${GC_SETTLE_SHORT} -var model 2 -var compress steps -var qs_step 0.05 -var grain_drag 1
+  -var qs_relax 2000 -var nrestart 1000)
+add_followup_example_test(settling_steps_resume settling_steps_restart ${np}
+  ${GC_EXAMPLES}/settling/in.settle
+  "read_restart.*\n(.*\n)*settled: model 2 n 300 tau_ramp 30 phi = 0[.][5-7]" ${GC_SETTLE_SHORT}
+  -var model 2 -var compress steps -var qs_step 0.05 -var grain_drag 1 -var qs_relax 2000
+  -var nrestart 1000 -var resume 1000)
 add_example_test(settling_steps_bad ${np} ${GC_EXAMPLES}/settling/in.settle
   "ERROR: in.settle: compress must be ramp or steps, got slow" ${GC_SETTLE_SHORT} -var compress slow)
 set_tests_properties(Example:settling_steps_bad_np${np} PROPERTIES FAIL_REGULAR_EXPRESSION "")
