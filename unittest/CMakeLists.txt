@@ -203,22 +203,21 @@ add_example_test(settling_drag_bad ${np} ${GC_EXAMPLES}/settling/in.settle
 set_tests_properties(Example:settling_drag_bad_np${np} PROPERTIES FAIL_REGULAR_EXPRESSION "")
 # the quasi-static compression in place of the ramp: steps of 5% in phi, each
 # relaxed to rest (at most 2000 steps), until the pressure at rest is within
-# P_targ x (1, 1.5), then the hold
-# from time tau_ramp; an unknown protocol is an error that names it
+# P_targ x (1, 1.5), then the hold from time tau_ramp; its hold writes
+# restart files and a second run continues from the first; an unknown
+# protocol is an error that names it
+set(GC_STEPS_SHORT ${GC_SETTLE_SHORT} -var model 2 -var compress steps -var qs_step 0.05
+  -var grain_drag 1 -var qs_relax 2000)
 add_example_test(settling_steps ${np} ${GC_EXAMPLES}/settling/in.settle
   "in.settle: compressed in [0-9]+ steps to phi 0[.][5-7][0-9]* at P 0[.]001[0-4][0-9]*, at rest [^\n]*the hold starts at time 30\n(.*\n)*settled: model 2 n 300 tau_ramp 30 phi = 0[.][5-7]"
-  ${GC_SETTLE_SHORT} -var model 2 -var compress steps -var qs_step 0.05 -var grain_drag 1
-  -var qs_relax 2000)
-# its hold writes restart files; a second run continues from the first
+  ${GC_STEPS_SHORT})
 add_example_test(settling_steps_restart ${np} ${GC_EXAMPLES}/settling/in.settle
   "the hold starts at time 30\n(.*\n)*settled: model 2 n 300 tau_ramp 30 phi = 0[.][5-7]"
-  ${GC_SETTLE_SHORT} -var model 2 -var compress steps -var qs_step 0.05 -var grain_drag 1
-  -var qs_relax 2000 -var nrestart 1000)
+  ${GC_STEPS_SHORT} -var nrestart 1000)
 add_followup_example_test(settling_steps_resume settling_steps_restart ${np}
   ${GC_EXAMPLES}/settling/in.settle
-  "read_restart.*\n(.*\n)*settled: model 2 n 300 tau_ramp 30 phi = 0[.][5-7]" ${GC_SETTLE_SHORT}
-  -var model 2 -var compress steps -var qs_step 0.05 -var grain_drag 1 -var qs_relax 2000
-  -var nrestart 1000 -var resume 1000)
+  "read_restart.*\n(.*\n)*settled: model 2 n 300 tau_ramp 30 phi = 0[.][5-7]"
+  ${GC_STEPS_SHORT} -var nrestart 1000 -var resume 1000)
 add_example_test(settling_steps_bad ${np} ${GC_EXAMPLES}/settling/in.settle
   "ERROR: in.settle: compress must be ramp or steps, got slow" ${GC_SETTLE_SHORT} -var compress slow)
 set_tests_properties(Example:settling_steps_bad_np${np} PROPERTIES FAIL_REGULAR_EXPRESSION "")
