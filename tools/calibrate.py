@@ -44,9 +44,12 @@ keep their numbers; new ones count on from the largest).
 At the end: DIR/best.tsv (the best complete trials, best first), with
 --confirm K the K best run with --confirm-seeds more seeds (confirm.tsv: each
 target's mean +- standard error, the objective from the means),
-importances.tsv (Optuna's fANOVA importances), best.png (each best set's
-phi(tau_ramp) against the targets), trials.png (every trial's objective against
-each variable).
+importances.tsv (Optuna's fANOVA importances for log(objective), mean and sd
+over five forests, over the finished trials, a pruned one at the objective it
+had reached; of an 'or' variable these see only whether it took its 'or'
+value, so a second set, 'numbers', is over the trials that drew all numbers),
+best.png (each best set's phi(tau_ramp) against the targets), trials.png
+(every trial's objective against each variable).
 """
 
 import argparse
@@ -75,6 +78,8 @@ QUANTITIES = ("phi", "f_v", "N_structural")     # what a target may fix, by resu
 RESULT_COLUMN = {"phi": "phi_settled", "f_v": "f_v", "N_structural": "N_structural"}
 SIGNIFICANT = 4                                   # digits of a value a trial uses
 TEND_EVERY = 60.0                                 # seconds between tendings of running runs
+MIN_IMPORTANCE_TRIALS = 4                         # fewer trials give no importances
+EVALUATOR_SEEDS = 5                               # fANOVA forests averaged per importance
 
 
 class InputError(ValueError):
@@ -706,16 +711,65 @@ class Study:
                   rows)
         return confirmed
 
+    def finished_objectives(self):
+        """Every finished trial with its objective: a pruned trial's is the one it had
+        reached, a lower bound (the objective only grows), so that the trials a pruner
+        stopped early still say which values fail."""
+        states = self.optuna.trial.TrialState
+        return [(t, t.value if t.state == states.COMPLETE else max(t.intermediate_values.values()))
+                for t in self.study.trials
+                if t.state == states.COMPLETE or (t.state == states.PRUNED and t.intermediate_values)]
+
+    def importances_over(self, finished, names):
+        """fANOVA importances of the variables names for log(objective), over the finished
+        trials that have them all: mean and standard deviation over EVALUATOR_SEEDS forests."""
+        scratch = self.optuna.create_study(direction="minimize")
+        for trial, objective in finished:
+            if all(name in trial.params for name in names):
+                scratch.add_trial(self.optuna.trial.create_trial(
+                    params={n: trial.params[n] for n in names},
+                    distributions={n: trial.distributions[n] for n in names},
+                    value=math.log(max(objective, 1e-12))))
+        if len(scratch.trials) < MIN_IMPORTANCE_TRIALS:
+            return len(scratch.trials), {}
+        found = {name: [] for name in names}
+        for seed in range(EVALUATOR_SEEDS):
+            evaluator = self.optuna.importance.FanovaImportanceEvaluator(seed=seed)
+            for name, value in self.optuna.importance.get_param_importances(
+                    scratch, evaluator=evaluator, params=list(names)).items():
+                found[name].append(value)
+        summary = {name: (sum(v) / len(v), math.sqrt(sum((x - sum(v) / len(v)) ** 2 for x in v)
+                                                     / max(len(v) - 1, 1)))
+                   for name, v in found.items()}
+        return len(scratch.trials), dict(sorted(summary.items(), key=lambda kv: -kv[1][0]))
+
     def write_importances(self):
-        complete_trials = self.best(len(self.study.trials))
-        if len(complete_trials) < 4:
-            return None
-        evaluator = self.optuna.importance.FanovaImportanceEvaluator(seed=0)
-        importances = self.optuna.importance.get_param_importances(self.study,
-                                                                   evaluator=evaluator)
-        sweep.write_tsv(self.args.out / "importances.tsv", ["parameter", "importance"],
-                  [[name, f"{value:.4f}"] for name, value in importances.items()])
-        return importances
+        """importances.tsv over two sets of trials: 'finished', every finished trial with the
+        variables every trial has (of an 'or' variable, only whether it took the 'or' value),
+        and 'numbers', the trials that drew a number for every 'or' variable, with those
+        numbers (T0's value is seen only there)."""
+        finished = self.finished_objectives()
+        names = {"finished": [], "numbers": []}
+        for parameter in self.space:
+            if parameter.alt is None:
+                names["finished"].append(parameter.name)
+                names["numbers"].append(parameter.name)
+            else:
+                names["finished"].append(parameter.switch)
+                names["numbers"].append(parameter.name)
+        rows, result = [], {}
+        for over, wanted in names.items():
+            if over == "numbers" and wanted == names["finished"]:
+                continue                                # no 'or' variable: one set only
+            count, found = self.importances_over(finished, wanted)
+            rows += [[over, str(count), name, f"{mean:.4f}", f"{sd:.4f}"]
+                     for name, (mean, sd) in found.items()]
+            if over == "finished":
+                result = {name: mean for name, (mean, _) in found.items()}
+        if rows:
+            sweep.write_tsv(self.args.out / "importances.tsv",
+                            ["over", "trials", "parameter", "importance", "sd"], rows)
+        return result
 
     def plot(self, best, confirmed):
         import matplotlib

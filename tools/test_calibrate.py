@@ -143,9 +143,29 @@ class CalibrateTest(unittest.TestCase):
         self.assertGreater((self.out / "best.png").stat().st_size, 5000)
         self.assertGreater((self.out / "trials.png").stat().st_size, 5000)
         importances = sweep.read_rows(self.out / "importances.tsv")
-        self.assertEqual({r["parameter"] for r in importances},
-                         {"gc_Fc", "gc_D", "gc_fncrit:or"})
+        over = {kind: {r["parameter"]: r for r in importances if r["over"] == kind}
+                for kind in ("finished", "numbers")}
+        self.assertEqual(set(over["finished"]), {"gc_Fc", "gc_D", "gc_fncrit:or"})
+        self.assertEqual(set(over["numbers"]), {"gc_Fc", "gc_D", "gc_fncrit"})
+        self.assertEqual({r["trials"] for r in over["finished"].values()}, {40})
+        shifted = sum(r["gc_fncrit"] != "net" for r in rows)
+        self.assertEqual({r["trials"] for r in over["numbers"].values()}, {shifted})
+        for kind in over.values():
+            self.assertAlmostEqual(sum(r["importance"] for r in kind.values()), 1.0, delta=0.01)
         self.assert_no_run_twice()
+
+    def test_importances_see_what_the_objective_depends_on(self):
+        # at tau_ramp 100 the stand-in's D has no effect (its slope multiplies log10(tau / 100));
+        # random points (all startup trials): fANOVA on a sampler's clustered points is not
+        self.targets = self.write("targets.tsv", "model tau phi tol\n4 100 0.45 0.005\n")
+        self.calibrate(40, "--pruner", "none", "--startup", "40")
+        rows = sweep.read_rows(self.out / "importances.tsv")
+        for kind in ("finished", "numbers"):
+            found = {r["parameter"]: r["importance"] for r in rows if r["over"] == kind}
+            self.assertLess(found["gc_D"], 0.1, (kind, found))
+            self.assertGreater(found["gc_Fc"], 2 * found["gc_D"], (kind, found))
+        numbers = {r["parameter"]: r["importance"] for r in rows if r["over"] == "numbers"}
+        self.assertGreater(numbers["gc_fncrit"], 2 * numbers["gc_D"], numbers)
 
     def test_a_second_call_finishes_the_study_and_runs_nothing_twice(self):
         self.calibrate(4)
