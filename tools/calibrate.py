@@ -15,6 +15,8 @@ S.tsv, the search space (one variable a line, an optional header 'name ...'):
     T0         1e-8  1e-3  log  or 0            exactly 0, or log-uniform
     gc_fncrit  1e-6  1     log  or net  as "shift {}"   net, or "shift A"
     gc_twisting choice marshall "sds 1 0.1 0.5" one of the listed values
+    pdamp@4    5     2000  log                  model 4's runs alone (the others
+                                            keep their parameter file's value)
   Names are variables of examples/settling/in.settle or potentials/*.mod (what
   tools/sweep.py takes with --var); 'as' writes the number into a text; a
   number is used with four significant digits.
@@ -100,6 +102,12 @@ def known_variables():
     return names - {"model", "tau", "seed", "n"}
 
 
+def existing_models():
+    """The model numbers of potentials/nan_hoy_model*.mod."""
+    return sorted(int(p.stem[len("nan_hoy_model"):]) for p in
+                  (ROOT / "potentials").glob("nan_hoy_model*.mod"))
+
+
 def file_lines(path):
     """(line number, words) of the lines of a whitespace table with shell quoting and
     '#' comments, blank lines skipped."""
@@ -159,8 +167,7 @@ def read_targets(path):
             raise InputError(f"{path} line {header_line}: optional columns come in pairs "
                              f"{' '.join(f'{q} {t}' for q, t in optional.items())}, got "
                              f"{' '.join(rest[k:k + 2])!r}")
-    models = sorted(int(p.stem[len("nan_hoy_model"):]) for p in
-                    (ROOT / "potentials").glob("nan_hoy_model*.mod"))
+    models = existing_models()
     targets = []
     for line, words in lines[1:]:
         where = f"{path} line {line}"
@@ -208,6 +215,12 @@ class Parameter:
                  template="{}"):
         self.name, self.choices, self.low, self.high = name, choices, low, high
         self.log, self.alt, self.template = log, alt, template
+        variable, _, model = name.partition("@")
+        self.variable = variable                        # what in.settle is given
+        self.model = int(model) if model else None      # NAME@M: model M's runs alone
+
+    def applies_to(self, model):
+        return self.model is None or self.model == model
 
     @property
     def switch(self):
@@ -255,12 +268,21 @@ def read_space(path):
         if words[0] == "name" and not parameters:
             continue                                            # the header
         name = words[0]
-        if name not in known:
-            raise InputError(f"{where}: unknown variable {name!r}: not a variable of "
+        variable, at, model = name.partition("@")
+        if variable not in known:
+            raise InputError(f"{where}: unknown variable {variable!r}: not a variable of "
                              "examples/settling/in.settle or potentials/*.mod (model, tau, seed "
                              "and n are set by the targets and options)")
+        if at and (not model.isdigit() or int(model) not in existing_models()):
+            raise InputError(f"{where}: {name}: model {model!r} does not exist (potentials/ "
+                             f"has models {', '.join(map(str, existing_models()))})")
         if any(p.name == name for p in parameters):
             raise InputError(f"{where}: {name} is given twice")
+        both = [p.name for p in parameters if p.variable == variable and
+                (p.model is None or not at)]
+        if both:
+            raise InputError(f"{where}: {name} and {both[0]} would both set {variable} "
+                             "for one model")
         if len(words) >= 2 and words[1] == "choice":
             if len(words) < 3:
                 raise InputError(f"{where}: {name} choice lists no values")
@@ -302,6 +324,13 @@ def run_settings(args):
     return SimpleNamespace(out=args.out / "runs", n=args.n, hold=args.hold, var=args.var,
                            dt=None, restart_every=args.restart_every, np=args.np,
                            lmp=args.lmp, launcher=args.launcher)
+
+
+def model_point(space, point, model):
+    """The -var values of a point that one model's runs take (NAME@M only for model M),
+    under in.settle's names; '-' (a variable the trial did not draw) is left out."""
+    return {p.variable: point[p.name] for p in space
+            if p.applies_to(model) and point[p.name] != "-"}
 
 
 def complete(runs, jobs):
@@ -602,7 +631,8 @@ class Study:
         settings = run_settings(self.args)
         worst, settled = 0.0, True
         for step, target in enumerate(self.targets):
-            runs = [sweep.Run(settings, target.model, target.tau, seed, point)
+            runs = [sweep.Run(settings, target.model, target.tau, seed,
+                              model_point(self.space, point, target.model))
                     for seed in self.args.seeds]
             failed = complete(runs, 1)
             if failed:
@@ -682,9 +712,9 @@ class Study:
         groups = []
         for trial in best:
             point = self.point(trial)
-            point = {name: value for name, value in point.items() if value != "-"}
-            groups.append((trial, [[sweep.Run(settings, t.model, t.tau, s, point) for s in seeds]
-                                   for t in self.targets]))
+            groups.append((trial, [[sweep.Run(settings, t.model, t.tau, s,
+                                              model_point(self.space, point, t.model))
+                                    for s in seeds] for t in self.targets]))
         failed = complete([run for _, runs in groups for per in runs for run in per],
                           self.args.jobs)
         if failed:
@@ -967,9 +997,14 @@ def main(argv=None):
     try:
         targets = read_targets(args.targets)
         space = read_space(args.space)
-        clash = sorted({p.name for p in space} & {name for name, _ in args.var})
+        clash = sorted({p.variable for p in space} & {name for name, _ in args.var})
         if clash:
             raise InputError(f"{clash[0]} is both searched ({args.space}) and fixed (--var)")
+        unused = [p.name for p in space if p.model is not None
+                  and p.model not in {t.model for t in targets}]
+        if unused:
+            raise InputError(f"{args.space}: {unused[0]} is for a model that no target of "
+                             f"{args.targets} runs")
         if args.slurm:
             args.out.mkdir(parents=True, exist_ok=True)
             write_slurm_script(args, argv)

@@ -167,6 +167,23 @@ class CalibrateTest(unittest.TestCase):
         numbers = {r["parameter"]: r["importance"] for r in rows if r["over"] == "numbers"}
         self.assertGreater(numbers["gc_fncrit"], 2 * numbers["gc_D"], numbers)
 
+    def test_a_variable_of_one_model_reaches_that_models_runs_alone(self):
+        self.targets = self.write("targets.tsv", "model tau phi tol\n3 100 0.6 0.005\n"
+                                  "4 100 0.45 0.005\n")
+        self.space = self.write("space.tsv", "gc_Fc@4 0.01 1 log\ngc_D 5e-4 0.05 log\n")
+        self.calibrate(3, "--pruner", "none")
+        folders = self.run_folders()
+        model3 = [f for f in folders if "/model3_" in f]
+        model4 = [f for f in folders if "/model4_" in f]
+        self.assertEqual((len(model3), len(model4)), (3, 3), folders)
+        self.assertTrue(all("gc_Fc=" not in f and "gc_D=" in f for f in model3), model3)
+        self.assertTrue(all("gc_Fc=" in f and "gc_D=" in f for f in model4), model4)
+        rows = self.trials()
+        self.assertIn("gc_Fc@4", rows[0])
+        for row in rows:                    # the stand-in's model 4 takes the drawn F_c
+            self.assertAlmostEqual(row["phi_m4_tau100"], 0.45 + 0.05 * math.log10(
+                row["gc_Fc@4"] / 0.3) - 0.002, delta=2e-6)
+
     def test_a_second_call_finishes_the_study_and_runs_nothing_twice(self):
         self.calibrate(4)
         first = len(self.run_folders())
@@ -355,6 +372,11 @@ class CalibrateTest(unittest.TestCase):
             ("space", "gc_Fc 0.1 1 cubic\n", "line 1: scale must be log or linear, got 'cubic'"),
             ("space", "gc_Fc 0.1 x log\n", "line 1: high must be a number, got 'x'"),
             ("space", "gc_fncrit 1e-6 1 log as shift\n", "line 1: 'as' takes a text with one {}"),
+            ("space", "pdamp@9 5 200 log\n", "line 1: pdamp@9: model '9' does not exist"),
+            ("space", "pdamp@four 5 200 log\n", "line 1: pdamp@four: model 'four' does not"),
+            ("space", "pdamp 5 200 log\npdamp@4 5 200 log\n",
+             "line 2: pdamp@4 and pdamp would both set pdamp for one model"),
+            ("space", "gc_Fc@3 0.01 1 log\n", "gc_Fc@3 is for a model that no target of"),
             ("targets", "", "no targets"),
             ("targets", "model tau phi tol\n", "a header but no targets"),
             ("targets", "model tau phi\n4 100 0.4\n", "line 1: the header must begin"),
