@@ -68,6 +68,7 @@ import threading
 import time
 import traceback
 import warnings
+import zlib
 from types import SimpleNamespace
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
@@ -440,8 +441,12 @@ class Study:
                     if "number" in t.user_attrs]
         self.number_shift = max(recorded) + 1 - len(recorded) if recorded else 0
         # a call that continues a study draws anew: seeded by the trials it finds as well, its
-        # sampler does not replay the points of the call before it (whose runs exist)
-        seed = args.sampler_seed + args.worker + 1000 * len(self.study.trials)
+        # sampler does not replay the points of the call before it (whose runs exist); and by
+        # the study's targets and space, so that a study refined from another (a target added,
+        # a bound moved) does not start with the other's random points again
+        seed = (args.sampler_seed + args.worker + 1000 * len(self.study.trials)
+                + 1000003 * (zlib.crc32(json.dumps(self.settings(), sort_keys=True).encode())
+                             % 1000))
         self.study.sampler = optuna.samplers.TPESampler(seed=seed, multivariate=True, group=True,
                                                         constant_liar=True,
                                                         n_startup_trials=args.startup)
@@ -954,7 +959,8 @@ def parse_args(argv):
     parser.add_argument("--worker", type=int, default=0, metavar="K",
                         help="this worker's number among several on one study: its sampler's "
                         "seed is --sampler-seed + K + 1000 x the trials the study holds when it "
-                        "starts (the Slurm array passes its task id)")
+                        "starts, + a number of the study's settings (the Slurm array passes its "
+                        "task id)")
     parser.add_argument("--enqueue", action="append", default=[], metavar="NAME=VALUE,...",
                         help="a trial with these values first (the others drawn); repeatable")
     parser.add_argument("--best", type=int, default=10, help="rows of best.tsv")

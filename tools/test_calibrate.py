@@ -197,6 +197,15 @@ class CalibrateTest(unittest.TestCase):
         points = [(r["gc_Fc"], r["gc_D"], r["gc_fncrit"]) for r in rows]
         self.assertEqual(len(set(points)), len(points), points)
 
+    def test_a_refined_study_does_not_replay_the_random_points_of_another(self):
+        self.calibrate(3, "--pruner", "none")
+        first = {(r["gc_Fc"], r["gc_D"]) for r in self.trials()}
+        self.targets = self.write("targets2.tsv", TARGETS + "3 100 0.6 0.005\n")
+        other = self.path / "refined"
+        self.calibrate(3, "--pruner", "none", out=other)
+        second = {(r["gc_Fc"], r["gc_D"]) for r in sweep.read_rows(other / "trials.tsv")}
+        self.assertEqual(first & second, set(), (first, second))
+
     def test_resume_after_a_kill(self):
         env = dict(os.environ, FAKE_SECONDS="0.3")
         process = subprocess.Popen([sys.executable, str(TOOL), *self.argv(6)], env=env,
