@@ -63,6 +63,7 @@ import os
 import pathlib
 import shlex
 import socket
+import statistics
 import sys
 import threading
 import time
@@ -262,7 +263,7 @@ class Parameter:
 
 
 def read_space(path):
-    known = known_variables()
+    known, models = known_variables(), existing_models()
     parameters = []
     for line, words in file_lines(path):
         where = f"{path} line {line}"
@@ -274,9 +275,9 @@ def read_space(path):
             raise InputError(f"{where}: unknown variable {variable!r}: not a variable of "
                              "examples/settling/in.settle or potentials/*.mod (model, tau, seed "
                              "and n are set by the targets and options)")
-        if at and (not model.isdigit() or int(model) not in existing_models()):
+        if at and (not model.isdigit() or int(model) not in models):
             raise InputError(f"{where}: {name}: model {model!r} does not exist (potentials/ "
-                             f"has models {', '.join(map(str, existing_models()))})")
+                             f"has models {', '.join(map(str, models))})")
         if any(p.name == name for p in parameters):
             raise InputError(f"{where}: {name} is given twice")
         both = [p.name for p in parameters if p.variable == variable and
@@ -557,9 +558,7 @@ class Study:
                    *(f"{v['phi']:.6f}" if "phi" in v else "nan" for v in values)]
             row += [f"{v[q]:.6g}" if q in v else "nan" for t, v in zip(self.targets, values)
                     for q in t.goals if q != "phi"]
-            objective = (trial.value if trial.state == states.COMPLETE else
-                         max(trial.intermediate_values.values(), default=math.nan))
-            row += [trial.user_attrs.get("settled", "-"), f"{objective:.4f}"]
+            row += [trial.user_attrs.get("settled", "-"), f"{self.reached(trial):.4f}"]
             rows.append(row)
         sweep.write_tsv(self.args.out / "trials.tsv", self.columns(), rows)
         return rows
@@ -746,13 +745,18 @@ class Study:
                   rows)
         return confirmed
 
+    def reached(self, trial):
+        """A trial's objective: a complete one's value, else the largest it had reported (a
+        pruned trial's lower bound, the objective only grows; nan before its first target)."""
+        if trial.state == self.optuna.trial.TrialState.COMPLETE:
+            return trial.value
+        return max(trial.intermediate_values.values(), default=math.nan)
+
     def finished_objectives(self):
-        """Every finished trial with its objective: a pruned trial's is the one it had
-        reached, a lower bound (the objective only grows), so that the trials a pruner
-        stopped early still say which values fail."""
+        """Every finished trial with its objective, a pruned one's the one it had reached, so
+        that the trials a pruner stopped early still say which values fail."""
         states = self.optuna.trial.TrialState
-        return [(t, t.value if t.state == states.COMPLETE else max(t.intermediate_values.values()))
-                for t in self.study.trials
+        return [(t, self.reached(t)) for t in self.study.trials
                 if t.state == states.COMPLETE or (t.state == states.PRUNED and t.intermediate_values)]
 
     def importances_over(self, finished, names):
@@ -773,9 +777,7 @@ class Study:
             for name, value in self.optuna.importance.get_param_importances(
                     scratch, evaluator=evaluator, params=list(names)).items():
                 found[name].append(value)
-        summary = {name: (sum(v) / len(v), math.sqrt(sum((x - sum(v) / len(v)) ** 2 for x in v)
-                                                     / max(len(v) - 1, 1)))
-                   for name, v in found.items()}
+        summary = {name: (statistics.mean(v), statistics.stdev(v)) for name, v in found.items()}
         return len(scratch.trials), dict(sorted(summary.items(), key=lambda kv: -kv[1][0]))
 
     def write_importances(self):
@@ -784,14 +786,8 @@ class Study:
         and 'numbers', the trials that drew a number for every 'or' variable, with those
         numbers (T0's value is seen only there)."""
         finished = self.finished_objectives()
-        names = {"finished": [], "numbers": []}
-        for parameter in self.space:
-            if parameter.alt is None:
-                names["finished"].append(parameter.name)
-                names["numbers"].append(parameter.name)
-            else:
-                names["finished"].append(parameter.switch)
-                names["numbers"].append(parameter.name)
+        names = {"finished": [p.name if p.alt is None else p.switch for p in self.space],
+                 "numbers": [p.name for p in self.space]}
         rows, result = [], {}
         for over, wanted in names.items():
             if over == "numbers" and wanted == names["finished"]:
@@ -851,8 +847,7 @@ class Study:
         for axis, parameter in zip(axes[0], numeric):
             for state, style in ((states.COMPLETE, "o"), (states.PRUNED, "o")):
                 points = [(rounded(t.params[parameter.name], parameter.low, parameter.high),
-                           t.value if state == states.COMPLETE
-                           else max(t.intermediate_values.values()))
+                           self.reached(t))
                           for t in self.study.trials if t.state == state
                           and parameter.name in t.params and t.intermediate_values]
                 if points:
