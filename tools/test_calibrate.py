@@ -16,6 +16,7 @@ from unittest import mock
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import calibrate  # noqa: E402
+import calibration_inputs  # noqa: E402
 import stand_in  # noqa: E402
 import sweep  # noqa: E402
 
@@ -261,14 +262,14 @@ class CalibrateTest(unittest.TestCase):
                 held[0] -= 1
                 return super().__exit__(*exc)
 
-        suggest = calibrate.Parameter.suggest
+        suggest = calibration_inputs.Parameter.suggest
 
         def recording_suggest(parameter, trial):
             drawn.append(held[0])
             return suggest(parameter, trial)
 
         with mock.patch.object(calibrate, "StudyLock", CountingLock), \
-                mock.patch.object(calibrate.Parameter, "suggest", recording_suggest):
+                mock.patch.object(calibration_inputs.Parameter, "suggest", recording_suggest):
             self.calibrate(7, "--jobs", "2")
         self.assertEqual(len(drawn), 3 * 7)
         self.assertTrue(all(count > 0 for count in drawn), drawn)
