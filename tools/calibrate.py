@@ -360,7 +360,10 @@ class Study:
     def enqueue(self, texts):
         """--enqueue NAME=VALUE,... : a first trial with these values (the rest drawn)."""
         names = {p.name: p for p in self.space}
-        queued = {tuple(sorted(t.params.items())) for t in self.study.trials}
+        # an enqueued trial keeps its set as fixed_params: a waiting one has no params yet,
+        # a run one has the rest drawn besides; a trial rebuilt from the table has params only
+        queued = {tuple(sorted(values.items())) for t in self.study.trials
+                  for values in (t.params, t.system_attrs.get("fixed_params") or {})}
         for text in texts:
             params = {}
             for item in text.split(","):

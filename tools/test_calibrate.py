@@ -319,6 +319,21 @@ class CalibrateTest(unittest.TestCase):
         rows = sweep.read_rows(self.path / "one/trials.tsv")
         self.assertEqual([r["state"] for r in rows], ["COMPLETE", "COMPLETE"])
 
+    def test_a_set_is_enqueued_once(self):
+        # calls that only enqueue (the study holds --trials already) leave one waiting trial
+        # with the set, not one per call; a partial set is enqueued once too
+        for _ in range(2):
+            self.calibrate(0, "--enqueue", "gc_Fc=0.02,gc_D=0.005,gc_fncrit=net",
+                           "--enqueue", "gc_Fc=0.03")
+        self.calibrate(3)
+        rows = self.trials()
+        self.assertEqual([r["gc_Fc"] for r in rows[:2]], [0.02, 0.03])
+        self.assertNotIn(rows[2]["gc_Fc"], (0.02, 0.03))
+        # once run, neither is enqueued again
+        self.calibrate(4, "--enqueue", "gc_Fc=0.02,gc_D=0.005,gc_fncrit=net",
+                       "--enqueue", "gc_Fc=0.03")
+        self.assertNotIn(self.trials()[3]["gc_Fc"], (0.02, 0.03))
+
     def test_a_running_run_keeps_only_its_two_newest_restart_files(self):
         with mock.patch.object(calibrate, "TEND_EVERY", 0.1), \
                 mock.patch.dict(os.environ, FAKE_SECONDS="0.5"):
