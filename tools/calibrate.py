@@ -719,7 +719,8 @@ def parse_args(argv):
                         "starts, + a number of the study's settings (the Slurm array passes its "
                         "task id)")
     parser.add_argument("--enqueue", action="append", default=[], metavar="NAME=VALUE,...",
-                        help="a trial with these values first (the others drawn); repeatable")
+                        help="a trial with these values first (the others drawn), unless the "
+                        "study holds one already; repeatable; with --trials 0 it only enqueues")
     parser.add_argument("--best", type=int, default=10, help="rows of best.tsv")
     parser.add_argument("--confirm", type=int, default=0, metavar="K",
                         help="re-run the K best trials with --confirm-seeds")
