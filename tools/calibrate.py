@@ -604,17 +604,16 @@ class Study:
         numeric = [p for p in self.space if p.choices is None]
         if not numeric:
             return
+        finished = self.finished_objectives()
         figure, axes = plt.subplots(1, len(numeric), figsize=(4 * len(numeric), 3.5),
                                     squeeze=False)
         for axis, parameter in zip(axes[0], numeric):
-            for state, style in ((states.COMPLETE, "o"), (states.PRUNED, "o")):
+            for state, fill in ((states.COMPLETE, "full"), (states.PRUNED, "none")):
                 points = [(rounded(t.params[parameter.name], parameter.low, parameter.high),
-                           self.reached(t))
-                          for t in self.study.trials if t.state == state
-                          and parameter.name in t.params and t.intermediate_values]
+                           objective) for t, objective in finished
+                          if t.state == state and parameter.name in t.params]
                 if points:
-                    axis.plot(*zip(*points), style, color="C0",
-                              fillstyle="full" if state == states.COMPLETE else "none",
+                    axis.plot(*zip(*points), "o", color="C0", fillstyle=fill,
                               label=state.name.lower())
             axis.set_xscale("log" if parameter.log else "linear")
             axis.set_yscale("log")
