@@ -39,8 +39,12 @@ study: a trial its dead worker left running is retried with the same values,
 and its finished runs are not run again.  study.json holds the settings the
 trials were run with; a second call with other targets, space, n, hold,
 seeds or --var is refused.  The record to commit is DIR/trials.tsv (one row a
-trial: number, state, variables, each target's value, objective); from it
-and study.json a machine without the database rebuilds the study (its trials
+trial: number, state, variables, each target's value, settled, objective);
+settled is 'yes' or 'no: ' and the targets whose runs had not settled
+(tools/kinetics.py's rule: over the hold's second half the pressure's rms
+deviation within 10% of its target and phi's range within 0.002; best.png
+draws them open).  From it and
+study.json a machine without the database rebuilds the study (its trials
 keep their numbers; new ones count on from the largest).
 
 At the end: DIR/best.tsv (the best complete trials, best first), with
@@ -172,6 +176,18 @@ def target_values(target, runs):
         _, late, swing = kinetics.hold_stability(table, float(table.meta["P_targ"]))
         settled &= late <= kinetics.SETTLED_P and swing <= kinetics.SETTLED_PHI
     return values, errors, settled
+
+
+def settled_text(unsettled):
+    """The record's settled column: 'yes', or 'no: ' and the keys of the targets whose runs
+    had not settled."""
+    return "no: " + ",".join(unsettled) if unsettled else "yes"
+
+
+def unsettled_keys(text):
+    """The target keys a settled column names (a record before they were named says only
+    'no': none known)."""
+    return set(text[len("no: "):].split(",")) if text.startswith("no: ") else set()
 
 
 class Study:
@@ -395,7 +411,7 @@ class Study:
 
     def objective(self, trial, point):
         settings = run_settings(self.args)
-        worst, settled = 0.0, True
+        worst, unsettled = 0.0, []
         for step, target in enumerate(self.targets):
             runs = [sweep.Run(settings, target.model, target.tau, seed,
                               model_point(self.space, point, target.model))
@@ -404,13 +420,15 @@ class Study:
             if failed:
                 raise RuntimeError(f"run {failed[0].folder} failed (see its log.settle)")
             values, _, target_settled = target_values(target, runs)
-            settled &= target_settled
+            if not target_settled:
+                unsettled.append(target.key)
             trial.set_user_attr(target.key, {q: values[q] for q in QUANTITIES})
-            trial.set_user_attr("settled", "yes" if settled else "no")
+            trial.set_user_attr("settled", settled_text(unsettled))
             worst = max(worst, target.distance(values))
             trial.report(worst, step)
             print(f"calibrate: trial {self.number(trial)} {target.key}: phi {values['phi']:.4f} "
-                  f"(target {target.goals['phi'][0]:.4f}); objective so far {worst:.3f}",
+                  f"(target {target.goals['phi'][0]:.4f}"
+                  f"{'' if target_settled else '; not settled'}); objective so far {worst:.3f}",
                   flush=True)
             if step + 1 < len(self.targets) and trial.should_prune():
                 raise self.optuna.TrialPruned()
@@ -497,7 +515,7 @@ class Study:
             confirmed.append(entry)
             rows.append([str(entry["number"]), *(entry["point"][p.name] for p in self.space),
                          *(f"{v['phi']:.4f} +- {e['phi']:.4f}" for _, v, e, _ in entry["targets"]),
-                         "yes" if all(s for *_, s in entry["targets"]) else "no",
+                         settled_text([t.key for t, *_, s in entry["targets"] if not s]),
                          str(len(seeds)), f"{worst:.4f}"])
         confirmed.sort(key=lambda e: e["objective"])
         rows.sort(key=lambda r: float(r[-1]))
@@ -578,21 +596,35 @@ class Study:
                           capsize=4, label="target +- tol")
             if confirmed:
                 for entry in confirmed:
-                    chosen = [(t.tau, v["phi"], e["phi"]) for t, v, e, _ in entry["targets"]
+                    chosen = [(t.tau, v["phi"], e["phi"], s) for t, v, e, s in entry["targets"]
                               if t.model == model]
-                    axis.errorbar(*zip(*chosen), marker="o", capsize=2,
-                                  label=f"trial {entry['number']} ({entry['objective']:.2f})")
+                    ramps, phis, errors, settled = zip(*chosen)
+                    line = axis.errorbar(ramps, phis, yerr=errors, marker="o", capsize=2,
+                                         label=f"trial {entry['number']} "
+                                               f"({entry['objective']:.2f})")
+                    self.mark_unsettled(axis, ramps, phis, settled, line[0].get_color())
             else:
                 for trial in best:
-                    axis.plot(taus, [trial.user_attrs[t.key]["phi"] for t in mine], "o-",
-                              label=f"trial {self.number(trial)} ({trial.value:.2f})")
+                    phis = [trial.user_attrs[t.key]["phi"] for t in mine]
+                    line, = axis.plot(taus, phis, "o-",
+                                      label=f"trial {self.number(trial)} ({trial.value:.2f})")
+                    unsettled = unsettled_keys(trial.user_attrs.get("settled", "-"))
+                    self.mark_unsettled(axis, taus, phis, [t.key not in unsettled for t in mine],
+                                        line.get_color())
             axis.set_xscale("log")
             axis.set_xlabel("tau_ramp")
             axis.set_ylabel(f"phi_settled, model {model}")
-            axis.legend(fontsize="x-small")
+            axis.legend(fontsize="x-small", title="open: not settled", title_fontsize="x-small")
         figure.tight_layout()
         figure.savefig(self.args.out / "best.png", dpi=120)
         plt.close(figure)
+
+    @staticmethod
+    def mark_unsettled(axis, taus, phis, settled, colour):
+        """Draw the points of runs that had not settled open (white inside)."""
+        open_points = [(tau, phi) for tau, phi, ok in zip(taus, phis, settled) if not ok]
+        if open_points:
+            axis.plot(*zip(*open_points), "o", color=colour, mfc="white", zorder=3)
 
     def plot_trials(self):
         """trials.png: the objective of every finished trial against each numeric variable

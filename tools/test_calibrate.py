@@ -25,6 +25,7 @@ TOOL = pathlib.Path(__file__).resolve().parent / "calibrate.py"
 # The stand-in's law: model 4 settles at 0.45 + 0.05 log10(F_c / 0.3) - s log10(tau / 100)
 # with s = 0.01 D / 0.005, lowered by 0.2 sqrt(A) under fncrit "shift A" and by 1e-3 per
 # seed mod 3; models 1 - 3 at 0.6.  The targets below are the law at F_c 0.3, D 0.005, net.
+# A run whose tau_ramp is FAKE_DRIFT_TAU still compacts by 0.01 through its hold (unsettled).
 FAKE_LMP = """\
 #!{python}
 import math, os, pathlib, sys, time
@@ -57,6 +58,8 @@ for k in range(11):
     t = (tau + hold) * k / 10
     p = 1e-3 * min(1.0, t / tau)
     phi_t = 0.05 + (phi - 0.05) * min(1.0, t / tau)
+    if tau == float(os.environ.get("FAKE_DRIFT_TAU", "nan")):
+        phi_t += 0.01 * max(0.0, t - tau) / hold
     rows.append(f"{{t:g}} {{phi_t:.6f}} {{p:g}} {{p:g}} 0.01 1 0 1")
 pathlib.Path("settle.dat").write_text("\\n".join(rows) + "\\n")
 pathlib.Path(words[words.index("-log") + 1]).write_text("stand-in\\n")
@@ -333,6 +336,21 @@ class CalibrateTest(unittest.TestCase):
         self.calibrate(4, "--enqueue", "gc_Fc=0.02,gc_D=0.005,gc_fncrit=net",
                        "--enqueue", "gc_Fc=0.03")
         self.assertNotIn(self.trials()[3]["gc_Fc"], (0.02, 0.03))
+
+    def test_the_targets_that_did_not_settle_are_named(self):
+        # seed 2231 packs 0.448 at tau_ramp 100, and its drift through the hold adds 0.01
+        with mock.patch.dict(os.environ, FAKE_DRIFT_TAU="100"):
+            output = self.calibrate(1, "--confirm", "1",
+                                    "--enqueue", "gc_Fc=0.3,gc_D=0.005,gc_fncrit=net")
+        self.assertEqual(self.trials()[0]["settled"], "no: m4_tau100")
+        self.assertEqual(sweep.read_rows(self.out / "confirm.tsv")[0]["settled"],
+                         "no: m4_tau100")
+        self.assertIn("m4_tau100: phi 0.4580 (target 0.4500; not settled)", output)
+        self.assertIn("m4_tau1000: phi 0.4380 (target 0.4400); objective", output)
+        self.assertEqual(calibrate.unsettled_keys("no: m4_tau100,m4_tau1000"),
+                         {"m4_tau100", "m4_tau1000"})
+        self.assertEqual(calibrate.unsettled_keys("no"), set())
+        self.assertEqual(calibrate.unsettled_keys("yes"), set())
 
     def test_a_running_run_keeps_only_its_two_newest_restart_files(self):
         with mock.patch.object(calibrate, "TEND_EVERY", 0.1), \
