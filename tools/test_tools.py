@@ -148,7 +148,7 @@ class CollapseTest(unittest.TestCase):
 
 
 class TradeoffTest(unittest.TestCase):
-    """tools/tradeoff.py on a made-up table of tools/kinetics.py."""
+    """tools/tradeoff.py on made-up tables of tools/kinetics.py and tools/calibrate.py."""
 
     def test_errors_of_each_set_against_the_paper(self):
         taus = (100.0, 1000.0, 10000.0)
@@ -183,6 +183,40 @@ class TradeoffTest(unittest.TestCase):
                          r"model 3 error 0.020 .*; default set$")
         self.assertTrue(lines[2].startswith("pdamp=20: ") and lines[2].endswith("not all settled"))
         self.assertAlmostEqual(gc_analysis.paper_model4_law(100.0), 0.435, places=3)
+
+    def test_sets_of_a_calibration_record(self):
+        header = "number\tstate\tgc_Fc\tphi_m3_tau100\tphi_m4_tau100\tphi_m4_tau1000\t" \
+                 "phi_m3_tau10000\tphi_m4_tau10000\tsettled\tobjective"
+        rows = [header,
+                "0\tCOMPLETE\t0.3\t0.53\t0.44\t0.43\t0.52\t0.42\tno: m4_tau1000\t1.5",
+                "1\tCOMPLETE\t0.1\t0.55\t0.45\t0.44\t0.50\t0.44\tno: m3_tau10000\t2.5",
+                "2\tCOMPLETE\t0.2\t0.53\t0.44\t0.43\t0.52\t0.42\tno\t1.5",
+                "3\tPRUNED\t0.01\t0.62\tnan\tnan\tnan\tnan\tyes\t5.0"]
+        with tempfile.TemporaryDirectory() as tmp:
+            table = pathlib.Path(tmp) / "my_study" / "trials.tsv"
+            table.parent.mkdir()
+            table.write_text("\n".join(rows) + "\n")
+            sets = tradeoff.read_sets(table)
+            # each trial at the ramps both models have; the 1e3 ramp of model 4 is left out
+            self.assertEqual(sets["my_study 0"], {3: {100.0: (0.53, True), 10000.0: (0.52, True)},
+                                                  4: {100.0: (0.44, True),
+                                                      10000.0: (0.42, True)}})
+            self.assertEqual(sets["my_study 1"][3][10000.0], (0.50, False))
+            self.assertFalse(any(ok for m in (3, 4) for _, ok in sets["my_study 2"][m].values()))
+            self.assertIsNone(tradeoff.errors(sets["my_study 3"]))
+            self.assertAlmostEqual(tradeoff.fall({100.0: 0.44, 10000.0: 0.42}), 0.02)
+            with contextlib.redirect_stdout(io.StringIO()) as printed:
+                self.assertEqual(tradeoff.main([str(table), "--default", "my_study 0",
+                                                "--out", tmp]), 0)
+            self.assertTrue((pathlib.Path(tmp) / "tradeoff.png").exists())
+        lines = printed.getvalue().splitlines()
+        self.assertEqual(len(lines), 3)
+        # trial 0: model 4 0.44 / 0.42 against 0.435 / 0.424; model 3 0.01 above 0.52, its
+        # change 0.01 over the allowed 0.015, scaled to 0.02
+        self.assertRegex(lines[0], r"^my_study 0: model 4 error 0.005, model 3 error 0.013 .*"
+                         r"; default set$")
+        self.assertTrue(lines[-1].startswith("my_study 1: ")
+                        and lines[-1].endswith("not all settled"))
 
 
 class FitTest(unittest.TestCase):
