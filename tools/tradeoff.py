@@ -122,7 +122,7 @@ def plot(results, path, default=None):
             where.plot(*point, marker, ms=size, mfc=None if settled else "white")
             where.annotate(text, point, fontsize="xx-small", xytext=(3, 3),
                            textcoords="offset points")
-    taus = sorted({tau for *_, means in (found for _, found in results) for tau in means[4]})
+    taus = sorted({tau for _, (*_, means) in results for tau in means[4]})
     falls.axhspan(-MODEL3_CHANGE, MODEL3_CHANGE, color="green", alpha=0.1,
                   label=f"model 3 within {MODEL3_CHANGE}")
     falls.plot(gc_analysis.paper_model4_law(taus[0]) - gc_analysis.paper_model4_law(taus[-1]), 0,
