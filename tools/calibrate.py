@@ -43,9 +43,9 @@ trial: number, state, variables, each target's value, settled, objective);
 settled is 'yes' or 'no: ' and the targets whose runs had not settled
 (tools/kinetics.py's rule: over the hold's second half the pressure's rms
 deviation within 10% of its target and phi's range within 0.002; best.png
-draws them open).  From it and
-study.json a machine without the database rebuilds the study (its trials
-keep their numbers; new ones count on from the largest).
+draws them open).  From it and study.json a machine without the database
+rebuilds the study (its trials keep their numbers; new ones count on from
+the largest).
 
 At the end: DIR/best.tsv (the best complete trials, best first), with
 --confirm K the K best run with --confirm-seeds more seeds (confirm.tsv: each
