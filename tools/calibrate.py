@@ -185,9 +185,11 @@ def settled_text(unsettled):
 
 
 def unsettled_keys(text):
-    """The target keys a settled column names (a record before they were named says only
-    'no': none known)."""
-    return set(text[len("no: "):].split(",")) if text.startswith("no: ") else set()
+    """The target keys a settled column names; None if it does not say which ('no' of a
+    record from before they were named, '-')."""
+    if text == "yes":
+        return set()
+    return set(text[len("no: "):].split(",")) if text.startswith("no: ") else None
 
 
 class Study:
@@ -608,7 +610,7 @@ class Study:
                     phis = [trial.user_attrs[t.key]["phi"] for t in mine]
                     line, = axis.plot(taus, phis, "o-",
                                       label=f"trial {self.number(trial)} ({trial.value:.2f})")
-                    unsettled = unsettled_keys(trial.user_attrs.get("settled", "-"))
+                    unsettled = unsettled_keys(trial.user_attrs.get("settled", "-")) or set()
                     self.mark_unsettled(axis, taus, phis, [t.key not in unsettled for t in mine],
                                         line.get_color())
             axis.set_xscale("log")

@@ -349,7 +349,7 @@ class CalibrateTest(unittest.TestCase):
         self.assertIn("m4_tau1000: phi 0.4380 (target 0.4400); objective", output)
         self.assertEqual(calibrate.unsettled_keys("no: m4_tau100,m4_tau1000"),
                          {"m4_tau100", "m4_tau1000"})
-        self.assertEqual(calibrate.unsettled_keys("no"), set())
+        self.assertIsNone(calibrate.unsettled_keys("no"))
         self.assertEqual(calibrate.unsettled_keys("yes"), set())
 
     def test_a_running_run_keeps_only_its_two_newest_restart_files(self):

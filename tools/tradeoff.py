@@ -72,15 +72,13 @@ def read_trials(study, rows):
     settled column ('no' alone: none of the trial's targets counts as settled)."""
     sets = {}
     for row in rows:
-        settled = str(row["settled"])
-        unsettled = calibrate.unsettled_keys(settled)
+        unsettled = calibrate.unsettled_keys(str(row["settled"]))
         models = {}
         for column, phi in row.items():
             found = TRIAL_COLUMN.match(column)
             if not found or isinstance(phi, str) or math.isnan(phi):
                 continue
-            key = column[len("phi_"):]
-            ok = settled == "yes" or (settled.startswith("no: ") and key not in unsettled)
+            ok = unsettled is not None and column[len("phi_"):] not in unsettled
             models.setdefault(int(found[1]), {})[float(found[2])] = (phi, ok)
         common = set(models.get(3, {})) & set(models.get(4, {}))
         sets[f"{study} {row['number']:g}"] = {m: {tau: models[m][tau] for tau in common}
